@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(scc VERSION 0.1.0 DESCRIPTION "ArmarX-format statechart toolchain" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(SCC_BUILD_TESTS "Build the test suite" ON)
+option(SCC_BUILD_BENCH "Build the benchmarks" ON)
+option(SCC_BUILD_FUZZ "Build the libFuzzer targets (needs clang 19)" OFF)
+
+include(GNUInstallDirs)
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(SccWarnings)
+
+find_package(PkgConfig REQUIRED)
+find_package(LibXml2 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Where scc finds the packages it ships when it runs from the build tree; an installed scc uses
+# <prefix>/share/scc/packages instead (see scc/support/Paths.cpp).
+set(SCC_SOURCE_PACKAGES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/packages")
+
+add_subdirectory(schemas)
+add_subdirectory(scc)
+
+if(SCC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SCC_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+install(DIRECTORY packages/ DESTINATION ${CMAKE_INSTALL_DATADIR}/scc/packages)
+install(DIRECTORY man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
+install(DIRECTORY man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man5 FILES_MATCHING PATTERN "*.5")

@@ -1,0 +1,16 @@
+# Warnings are errors in scc's own targets (not in third-party code).
+function(scc_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                           -Wno-missing-field-initializers -Werror)
+endfunction()
+
+# scc_library(name SOURCES ... DEPS ...): one shared library per compiler stage.
+function(scc_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${name} SHARED ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  scc_warnings(${name})
+  install(TARGETS ${name} EXPORT sccTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()

@@ -1,0 +1,6 @@
+add_subdirectory(support)
+add_subdirectory(model)
+add_subdirectory(io)
+add_subdirectory(resolve)
+add_subdirectory(check)
+add_subdirectory(cli)

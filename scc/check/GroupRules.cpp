@@ -1,0 +1,131 @@
+// Group-level rules: listed files, names, orphans, proxies and uuids (SCC100x, SCC1502/1508).
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "scc/check/CheckContext.h"
+#include "scc/resolve/ProxyCatalog.h"
+#include "scc/support/Text.h"
+
+namespace scc::check {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> xmlFilesIn(const fs::path& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& item : fs::directory_iterator(dir, ec)) {
+    if (item.path().extension() == ".xml") out.push_back(item.path().filename().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool wellFormedUuid(std::string_view uuid) {
+  static const std::regex kUuid("[0-9A-F]{8}-[0-9A-F]{4}-[0-9A-F]{4}-[0-9A-F]{4}-[0-9A-F]{12}");
+  return std::regex_match(uuid.begin(), uuid.end(), kUuid);
+}
+
+}  // namespace
+
+void checkGroupFiles(CheckContext& ctx, const model::Group& group) {
+  std::map<std::string, const model::StateEntry*> byFile;
+  std::map<std::string, const model::StateEntry*> byStateName;
+  std::vector<std::string> present;
+  bool listedPresent = false;
+  for (const model::StateEntry& e : group.states) {
+    SourceLoc at = ctx.attr(e.loc, "filename");
+    if (auto [it, inserted] = byFile.emplace(e.filename, &e); !inserted) {
+      ctx.report(Rule::GroupStateListedTwice, at, "group '" + group.name + "' lists '" + e.filename + "' twice")
+          .note(ctx.attr(it->second->loc, "filename"), "first listed here");
+      continue;
+    }
+    std::error_code ec;
+    if (!fs::exists(group.dir / e.filename, ec)) {
+      if (!listedPresent) {
+        present = xmlFilesIn(group.dir);
+        listedPresent = true;
+      }
+      ctx.report(Rule::GroupFileMissing, at,
+                 "group '" + group.name + "' lists state file '" + e.filename + "', which does not exist" +
+                     didYouMean(e.filename, present))
+          .note("looked for " + (group.dir / e.filename).string());
+      continue;
+    }
+    if (!e.state) continue;
+    std::string expected = fs::path(e.filename).stem().string();
+    if (e.state->name != expected) {
+      ctx.report(Rule::GroupStateNameMismatch, ctx.attr(e.state->loc, "name"),
+                 "state file '" + e.filename + "' holds state '" + e.state->name +
+                     "'; the state's name must be the file name without '.xml' ('" + expected + "')")
+          .note(at, "listed by group '" + group.name + "' here");
+    }
+    if (auto [it, inserted] = byStateName.emplace(e.state->name, &e); !inserted) {
+      ctx.report(Rule::GroupStateListedTwice, ctx.attr(e.state->loc, "name"),
+                 "group '" + group.name + "' has two states named '" + e.state->name + "'")
+          .note(ctx.attr(it->second->state->loc, "name"), "the other one is here");
+    }
+    if (e.state->version != "1.2") {
+      ctx.report(Rule::StateVersion, ctx.attr(e.state->loc, "version"),
+                 "state format version '" + e.state->version + "' is not 1.2; scc reads it as 1.2");
+    }
+  }
+  for (const resolve::OrphanFile& o : ctx.ws.orphans()) {
+    if (o.group != &group) continue;
+    std::string filename = fs::path(ctx.sources.path(o.file)).filename().string();
+    ctx.report(Rule::OrphanStateFile, SourceLoc{o.file, 0, 0, 0},
+               "state file '" + filename + "' is not listed by group '" + group.name + "'")
+        .note(group.loc, "add <State filename=\"" + filename + "\"/> to the group, or delete the file");
+  }
+}
+
+void checkProxies(CheckContext& ctx, const model::Group& group) {
+  std::vector<std::string> known;
+  for (const resolve::ProxyInfo& p : resolve::knownProxies()) known.emplace_back(p.member);
+  for (const model::Proxy& p : group.proxies) {
+    SourceLoc at = ctx.attr(p.loc, "value");
+    auto member = resolve::proxyMember(p.value);
+    if (!member) {
+      ctx.report(Rule::ProxyKeyMalformed, at, "proxy '" + p.value + "' is not of the form <Lib>.<member>, e.g. "
+                                              "RobotAPIInterfaces.kinematicUnit");
+      continue;
+    }
+    if (resolve::findProxy(p.value) == nullptr) {
+      ctx.report(Rule::ProxyKeyUnknown, at,
+                 "proxy '" + p.value + "' names a component scc does not know" +
+                     didYouMean(std::string(*member), known))
+          .note("scc knows: " + join(known, ", "));
+    }
+  }
+}
+
+void checkUuids(CheckContext& ctx, const std::vector<const model::Group*>& groups) {
+  std::set<const model::State*> reported;
+  for (const model::Group* g : groups) {
+    for (const model::StateEntry& e : g->states) {
+      if (!e.state) continue;
+      const model::State& s = *e.state;
+      SourceLoc at = ctx.attr(s.loc, "uuid");
+      if (!wellFormedUuid(s.uuid)) {
+        ctx.report(Rule::UuidMalformed, at,
+                   "uuid '" + s.uuid + "' of state '" + s.name +
+                       "' is not 8-4-4-4-12 upper-case hexadecimal (like 5CC0A17E-0000-4000-8000-000000000001)");
+        continue;
+      }
+      for (const resolve::StateRef& other : ctx.ws.statesWithUuid(s.uuid)) {
+        const model::State* o = other.state();
+        if (o == &s || o == nullptr || reported.contains(o)) continue;
+        ctx.report(Rule::UuidDuplicate, at,
+                   "state '" + s.name + "' of group '" + g->name + "' has the same uuid as state '" + o->name +
+                       "' of group '" + other.group->name + "'; every state needs its own uuid")
+            .note(ctx.attr(o->loc, "uuid"), "the other state is here");
+        reported.insert(&s);
+      }
+    }
+  }
+}
+
+}  // namespace scc::check

@@ -1,0 +1,88 @@
+// Every way into a substate maps its required inputs (SCC1305, SCC1111).
+#include <algorithm>
+
+#include "scc/check/CheckContext.h"
+#include "scc/support/Text.h"
+
+namespace scc::check {
+namespace {
+
+// One way into a substate: the StartState or a transition, with its mappings.
+struct WayIn {
+  SourceLoc loc;
+  std::string label;
+  const model::ParameterMappingList* mappings;
+};
+
+bool maps(const model::ParameterMappingList& list, std::string_view input) {
+  return std::any_of(list.begin(), list.end(), [&](const model::ParameterMapping& m) { return m.to == input; });
+}
+
+// The profiles (of those checked) for which `p` has no default, its own or inherited.
+std::vector<std::string> profilesWithoutDefault(const CheckContext& ctx, const model::Parameter& p) {
+  std::vector<std::string> out;
+  bool general = std::any_of(p.defaults.begin(), p.defaults.end(), [](const auto& d) { return !d.profile; });
+  if (general) return out;
+  for (const std::string& profile : ctx.profilesToCheck()) {
+    std::vector<std::string> lineage = ctx.ws.profiles().lineage(profile);
+    if (lineage.empty()) lineage.push_back(profile);
+    bool covered = std::any_of(p.defaults.begin(), p.defaults.end(), [&](const model::DefaultValue& d) {
+      return std::find(lineage.begin(), lineage.end(), *d.profile) != lineage.end();
+    });
+    if (!covered) out.push_back(profile);
+  }
+  return out;
+}
+
+std::string profileList(const std::vector<std::string>& profiles) {
+  constexpr std::size_t kShown = 4;
+  std::vector<std::string> shown(profiles.begin(), profiles.begin() + static_cast<std::ptrdiff_t>(std::min(kShown, profiles.size())));
+  std::string s = (profiles.size() == 1 ? "profile " : "profiles ") + quotedList(shown);
+  if (profiles.size() > kShown) s += " and " + std::to_string(profiles.size() - kShown) + " more";
+  return s;
+}
+
+}  // namespace
+
+void checkRequiredInputs(CheckContext& ctx, const StateUnderCheck& s) {
+  const model::State& state = s.state;
+  for (const model::Substate& sub : state.substates) {
+    std::vector<WayIn> ways;
+    if (state.startState && state.startState->substateName == sub.name) {
+      ways.push_back({state.startState->loc, "the StartState", &state.startState->mappings});
+    }
+    for (const model::Transition& t : state.transitions) {
+      if (t.to == sub.name) ways.push_back({t.loc, "the transition from '" + t.from + "' on '" + t.eventName + "'", &t.mappings});
+    }
+    if (sub.kind == model::SubstateKind::DynamicRemote) {
+      for (const WayIn& way : ways) {
+        for (std::string_view input : {"proxyName", "stateName"}) {
+          if (maps(*way.mappings, input)) continue;
+          ctx.report(Rule::DynamicRemoteInputs, way.loc,
+                     "DynamicRemoteState '" + sub.name + "' is entered by " + way.label + " without a mapping for '" +
+                         std::string(input) + "'")
+              .note("a DynamicRemoteState needs the string inputs 'proxyName' and 'stateName' to choose its state");
+        }
+      }
+      continue;
+    }
+    const model::State* target = ctx.targetState(s.group, sub);
+    if (target == nullptr) continue;
+    for (const model::Parameter& input : target->inputs) {
+      if (input.isOptional()) continue;
+      std::vector<std::string> missing = profilesWithoutDefault(ctx, input);
+      if (missing.empty()) continue;
+      for (const WayIn& way : ways) {
+        if (maps(*way.mappings, input.name)) continue;
+        std::string why = input.defaults.empty() ? "has no default" : "has no default for " + profileList(missing);
+        ctx.report(Rule::InputUnmapped, way.loc,
+                   "required input '" + input.name + "' of substate '" + sub.name + "' (state '" + target->name +
+                       "') is not mapped by " + way.label + " and " + why)
+            .note(ctx.attr(input.loc, "name"), "'" + input.name + "' is declared here; map it, give it a default, "
+                                               "or make it optional=\"yes\"");
+      }
+    }
+  }
+}
+
+}  // namespace scc::check

@@ -1,0 +1,75 @@
+#include "scc/check/Validator.h"
+
+#include "scc/check/CheckContext.h"
+#include "scc/support/Text.h"
+
+namespace scc::check {
+
+CheckContext::CheckContext(const resolve::Workspace& w, const ValidateOptions& o)
+    : ws(w), options(o), diags(w.diagnostics()), sources(w.sources()) {
+  if (options.profile) {
+    profiles_.push_back(*options.profile);
+  } else {
+    profiles_ = ws.profiles().names();
+  }
+}
+
+SourceLoc CheckContext::attrOffset(SourceLoc element, std::string_view name, std::size_t offset) const {
+  SourceLoc loc = attr(element, name);
+  if (loc.offset == element.offset) return loc;  // attribute not found
+  std::string_view line = sources.lineText(loc.file, loc.line);
+  std::size_t col = loc.column - 1 + offset;
+  if (col < line.size()) {
+    loc.column += static_cast<std::uint32_t>(offset);
+    loc.offset += static_cast<std::uint32_t>(offset);
+  }
+  return loc;
+}
+
+const resolve::ResolvedSubstate& CheckContext::resolved(const model::Group& group, const model::Substate& sub) {
+  auto it = cache_.find(&sub);
+  if (it == cache_.end()) it = cache_.emplace(&sub, resolve::resolveSubstate(ws, group, sub)).first;
+  return it->second;
+}
+
+const model::State* CheckContext::targetState(const model::Group& group, const model::Substate& sub) {
+  const resolve::ResolvedSubstate& r = resolved(group, sub);
+  return r.status == resolve::ResolveStatus::Ok || r.status == resolve::ResolveStatus::NotPublic ? r.target.state()
+                                                                                                 : nullptr;
+}
+
+std::string typeLabel(const model::Parameter& p) {
+  model::Type t = p.parsedType();
+  return t.valid() ? t.docName() : p.type;
+}
+
+void validate(const resolve::Workspace& ws, const std::vector<const model::Group*>& groups,
+              const ValidateOptions& options) {
+  CheckContext ctx(ws, options);
+  if (options.profile && ws.profiles().find(*options.profile) == nullptr) {
+    ctx.report(Rule::ProfileUnknown, SourceLoc{},
+               "--profile '" + *options.profile + "' is not defined by any profiles file on the package path" +
+                   didYouMean(*options.profile, ws.profiles().names()));
+    return;
+  }
+  std::vector<const model::Group*> closure = resolve::dependencyClosure(ws, groups);
+  checkUuids(ctx, closure);
+  for (const model::Group* g : closure) {
+    checkGroupFiles(ctx, *g);
+    checkProxies(ctx, *g);
+    for (const model::StateEntry& e : g->states) {
+      if (!e.state) continue;
+      StateUnderCheck s{*g, e, *e.state};
+      checkParameters(ctx, s);
+      checkSubstates(ctx, s);
+      checkTransitions(ctx, s);
+      checkMappings(ctx, s);
+      checkRequiredInputs(ctx, s);
+      checkReachability(ctx, s);
+      checkExtensions(ctx, s);
+    }
+  }
+  checkRecursion(ctx, closure);
+}
+
+}  // namespace scc::check

@@ -1,0 +1,46 @@
+#pragma once
+// The options of each subcommand, filled by the CLI11 front end (Main.cpp) and run by one
+// file per subcommand. Each returns the process exit status (DESIGN.md).
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace scc::cli {
+
+enum ExitStatus : int {
+  kExitOk = 0,
+  kExitDiagnostics = 1,  // diagnostics with errors
+  kExitUsage = 2,
+  kExitRunFailed = 3,    // the statechart ran and ended in a failure
+  kExitInternal = 4,
+};
+
+struct PackagePathOptions {
+  std::vector<std::string> packagePath;  // --package-path, in order
+  bool noDefaultPackagePath = false;     // --no-default-package-path
+};
+
+struct DiagnosticOptions {
+  std::string format = "text";  // text | json | sarif
+  std::string color = "auto";   // auto | always | never
+  bool caret = true;
+  bool werror = false;
+};
+
+struct ValidateOptions {
+  PackagePathOptions paths;
+  DiagnosticOptions diagnostics;
+  std::optional<std::string> profile;
+  std::string unresolved = "error";  // error | warn
+  std::vector<std::string> inputs;   // PATH...
+};
+int runValidate(const ValidateOptions& options);
+
+struct FormatOptions {
+  DiagnosticOptions diagnostics;
+  bool check = false;
+  std::vector<std::string> files;
+};
+int runFormat(const FormatOptions& options);
+
+}  // namespace scc::cli

@@ -1,0 +1,58 @@
+// scc validate: schema and semantic checks of statechart groups.
+#include <filesystem>
+
+#include "scc/check/Validator.h"
+#include "scc/cli/Commands.h"
+#include "scc/cli/Session.h"
+
+namespace scc::cli {
+namespace fs = std::filesystem;
+
+int runValidate(const ValidateOptions& options) {
+  Session session(options.diagnostics);
+  if (options.unresolved == "warn") {
+    session.diags.overrideSeverity(Rule::RemoteGroupUnresolved, Severity::Warning);
+  }
+  std::vector<fs::path> roots;
+  for (const std::string& input : options.inputs) {
+    std::error_code ec;
+    fs::path p(input);
+    if (!fs::exists(p, ec)) {
+      session.diags.report(Rule::IoUnreadable, SourceLoc{session.sources.addPath(input), 0, 0, 0},
+                           "no such file or folder");
+      continue;
+    }
+    if (fs::is_regular_file(p, ec) && p.extension() != ".scgxml") {
+      session.diags.report(Rule::NoGroupsFound, SourceLoc{session.sources.addPath(input), 0, 0, 0},
+                           "not a statechart group file (*.scgxml); pass the group file or a folder that holds groups");
+      continue;
+    }
+    roots.push_back(p);
+  }
+  session.setUpPackagePath(options.paths, roots);
+  session.workspace.load();
+
+  std::vector<const model::Group*> groups;
+  for (const fs::path& root : roots) {
+    auto found = session.workspace.groupsUnder(root);
+    bool failedHere = false;
+    if (found.empty()) {
+      for (const auto& d : session.diags.all()) {
+        if (d.loc.valid() && fs::path(session.sources.path(d.loc.file)).string().rfind(root.string(), 0) == 0) {
+          failedHere = true;
+        }
+      }
+      if (!failedHere) {
+        session.diags.report(Rule::NoGroupsFound, SourceLoc{session.sources.addPath(root.string()), 0, 0, 0},
+                             "no statechart group (*.scgxml) found here");
+      }
+    }
+    groups.insert(groups.end(), found.begin(), found.end());
+  }
+  check::ValidateOptions checkOptions;
+  checkOptions.profile = options.profile;
+  check::validate(session.workspace, groups, checkOptions);
+  return session.finish();
+}
+
+}  // namespace scc::cli

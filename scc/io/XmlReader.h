@@ -1,0 +1,31 @@
+#pragma once
+// Reading statechart files into the model. Every file goes through libxml2 (safe options: no
+// network, no DTD, no entity expansion) and scc's XSD before the model is built; errors are
+// reported to the DiagnosticEngine with file, line and column.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "scc/model/Group.h"
+#include "scc/model/ProfileTree.h"
+#include "scc/model/State.h"
+#include "scc/support/DiagnosticEngine.h"
+
+namespace scc::io {
+
+// Reads a file from disk into `sources`. On failure reports SCC0001 (at `from` when given, as
+// the place that asked for the file) and returns nullopt.
+std::optional<FileId> loadFile(const std::filesystem::path& path, SourceManager& sources,
+                               DiagnosticEngine& diags, SourceLoc from = {});
+
+// Parse + schema + model. Null when the file is not a valid state/group file.
+std::shared_ptr<model::State> readState(FileId file, const SourceManager& sources, DiagnosticEngine& diags);
+std::unique_ptr<model::Group> readGroup(FileId file, const SourceManager& sources, DiagnosticEngine& diags);
+// Adds the file's profiles to `tree`; false on error.
+bool readProfiles(FileId file, const SourceManager& sources, DiagnosticEngine& diags, model::ProfileTree& tree);
+
+// The root element's name without reporting anything; nullopt if the text is not XML.
+std::optional<std::string> rootElementName(FileId file, const SourceManager& sources);
+
+}  // namespace scc::io

@@ -1,0 +1,3 @@
+scc_library(scc_resolve
+  SOURCES ProxyCatalog.cpp Resolver.cpp Workspace.cpp
+  PUBLIC_DEPS scc_io)

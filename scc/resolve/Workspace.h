@@ -1,0 +1,88 @@
+#pragma once
+// The package path as scc sees it: every statechart group found under the search roots, their
+// states, and the profile tree of all profiles files. Groups are unique by name; remote states
+// are resolved through it.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scc/model/Group.h"
+#include "scc/model/ProfileTree.h"
+#include "scc/support/DiagnosticEngine.h"
+
+namespace scc::resolve {
+
+// A state file and the group that lists it.
+struct StateRef {
+  const model::Group* group = nullptr;
+  const model::StateEntry* entry = nullptr;
+  [[nodiscard]] const model::State* state() const { return entry != nullptr ? entry->state.get() : nullptr; }
+};
+
+// An XML file with a <State> root in a group folder that the group does not list.
+struct OrphanFile {
+  const model::Group* group;
+  FileId file;
+};
+
+class Workspace {
+public:
+  Workspace(SourceManager& sources, DiagnosticEngine& diags) : sources_(sources), diags_(diags) {}
+  Workspace(const Workspace&) = delete;
+  Workspace& operator=(const Workspace&) = delete;
+
+  // Adds a folder (searched recursively) or a single .scgxml file to the package path.
+  void addSearchRoot(const std::filesystem::path& root);
+  // Scans the roots and reads every group, its state files and every profiles file. Reading
+  // errors are reported; what could be read is kept.
+  void load();
+
+  [[nodiscard]] const std::vector<std::filesystem::path>& searchRoots() const { return roots_; }
+  [[nodiscard]] const std::vector<std::unique_ptr<model::Group>>& groups() const { return groups_; }
+  [[nodiscard]] const model::Group* findGroup(std::string_view name) const;
+  // The group behind a RemoteState's proxyName ("<Group>RemoteStateOfferer").
+  [[nodiscard]] const model::Group* findGroupByOfferer(std::string_view proxyName) const;
+  // Groups whose file lies under `path` (a folder) or is `path` (a group file).
+  [[nodiscard]] std::vector<const model::Group*> groupsUnder(const std::filesystem::path& path) const;
+  // Every state on the package path with this uuid (normally one).
+  [[nodiscard]] std::vector<StateRef> statesWithUuid(std::string_view uuid) const;
+  [[nodiscard]] StateRef stateInGroup(const model::Group& group, std::string_view uuid) const;
+  [[nodiscard]] const model::ProfileTree& profiles() const { return profiles_; }
+  [[nodiscard]] const std::vector<OrphanFile>& orphans() const { return orphans_; }
+  // Group names whose .scgxml could not be read (named after the file), so that references to
+  // them can say so instead of "not found".
+  [[nodiscard]] bool groupFailedToLoad(std::string_view name) const;
+  // True if some state file listed by the group could not be read.
+  [[nodiscard]] bool hasUnreadableStates(const model::Group& group) const;
+  // Groups with the same name as an earlier one (reported; not indexed).
+  [[nodiscard]] const std::vector<std::unique_ptr<model::Group>>& duplicateGroups() const { return duplicates_; }
+
+  [[nodiscard]] SourceManager& sources() const { return sources_; }
+  [[nodiscard]] DiagnosticEngine& diagnostics() const { return diags_; }
+
+private:
+  void scan(const std::filesystem::path& root, std::vector<std::filesystem::path>& groupFiles,
+            std::vector<std::filesystem::path>& profileFiles);
+  void scanUnsorted(const std::filesystem::path& root, std::vector<std::filesystem::path>& groupFiles,
+                    std::vector<std::filesystem::path>& profileFiles);
+  void loadGroup(const std::filesystem::path& file);
+  void loadStates(model::Group& group);
+
+  SourceManager& sources_;
+  DiagnosticEngine& diags_;
+  std::vector<std::filesystem::path> roots_;
+  std::vector<std::unique_ptr<model::Group>> groups_;
+  std::vector<std::unique_ptr<model::Group>> duplicates_;
+  std::map<std::string, const model::Group*, std::less<>> byName_;
+  std::multimap<std::string, StateRef, std::less<>> byUuid_;
+  std::vector<std::string> failedGroupNames_;
+  std::vector<const model::Group*> groupsWithUnreadableStates_;
+  std::vector<OrphanFile> orphans_;
+  model::ProfileTree profiles_;
+};
+
+}  // namespace scc::resolve

@@ -1,0 +1,103 @@
+#include "scc/support/Files.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+namespace scc {
+namespace fs = std::filesystem;
+
+std::optional<std::string> readFile(const fs::path& path, std::string& error) {
+  std::error_code ec;
+  auto status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) {
+    error = "no such file";
+    return std::nullopt;
+  }
+  if (fs::is_directory(status)) {
+    error = "is a directory, not a file";
+    return std::nullopt;
+  }
+  if (!fs::is_regular_file(status)) {
+    error = "is not a regular file";
+    return std::nullopt;
+  }
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    error = std::strerror(errno);
+    return std::nullopt;
+  }
+  std::string data;
+  auto size = fs::file_size(path, ec);
+  if (!ec) data.reserve(static_cast<std::size_t>(size));
+  char buffer[65536];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) data.append(buffer, n);
+  bool failed = std::ferror(f) != 0;
+  int savedErrno = errno;
+  std::fclose(f);
+  if (failed) {
+    error = std::strerror(savedErrno);
+    return std::nullopt;
+  }
+  return data;
+}
+
+bool writeFileIfChanged(const fs::path& path, const std::string& contents, std::string& error,
+                        bool* wrote) {
+  if (wrote != nullptr) *wrote = false;
+  std::string ignored;
+  if (auto existing = readFile(path, ignored); existing && *existing == contents) return true;
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  if (ec) {
+    error = "cannot create folder " + path.parent_path().string() + ": " + ec.message();
+    return false;
+  }
+  // Write to a temporary file and rename, so a crash never leaves a half-written file.
+  fs::path tmp = path;
+  tmp += ".scc-tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+    if (!out) {
+      error = "cannot write " + tmp.string() + ": " + std::strerror(errno);
+      return false;
+    }
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    error = "cannot replace " + path.string() + ": " + ec.message();
+    return false;
+  }
+  if (wrote != nullptr) *wrote = true;
+  return true;
+}
+
+bool isWithin(const fs::path& root, const fs::path& path) {
+  std::error_code ec;
+  fs::path r = fs::weakly_canonical(fs::absolute(root, ec), ec);
+  fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  auto rit = r.begin();
+  auto pit = p.begin();
+  for (; rit != r.end(); ++rit, ++pit) {
+    if (rit->empty()) continue;  // trailing separator
+    if (pit == p.end() || *rit != *pit) return false;
+  }
+  return true;
+}
+
+std::string displayPath(const fs::path& path) {
+  std::error_code ec;
+  if (path.is_relative()) return path.lexically_normal().string();
+  fs::path cwd = fs::current_path(ec);
+  if (ec) return path.string();
+  fs::path rel = path.lexically_relative(cwd);
+  if (!rel.empty() && *rel.begin() != "..") return rel.string();
+  return path.string();
+}
+
+}  // namespace scc

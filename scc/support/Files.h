@@ -1,0 +1,25 @@
+#pragma once
+// Small file-system helpers shared by the stages; errors are returned, never thrown.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace scc {
+
+// Reads a whole regular file. On failure returns nullopt and sets `error` to a sentence that
+// says what went wrong ("is a directory", "permission denied", ...).
+std::optional<std::string> readFile(const std::filesystem::path& path, std::string& error);
+
+// Writes `contents` unless the file already holds exactly that; returns true if it wrote.
+// On failure sets `error` and returns false.
+bool writeFileIfChanged(const std::filesystem::path& path, const std::string& contents,
+                        std::string& error, bool* wrote = nullptr);
+
+// True if `path`, once made absolute and normalised (symlinks resolved for the existing
+// part), lies inside `root`. Used to refuse output that would escape the user's folder.
+bool isWithin(const std::filesystem::path& root, const std::filesystem::path& path);
+
+// Path as the user should read it: relative to the current directory when it is below it.
+std::string displayPath(const std::filesystem::path& path);
+
+}  // namespace scc
