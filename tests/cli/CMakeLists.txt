@@ -1,0 +1,11 @@
+# Each *.test file is one ctest test: a command line run on files, its exit status and its exact
+# output (golden). See run-cli-test.sh for the format.
+file(GLOB_RECURSE cli_tests CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*.test)
+foreach(t IN LISTS cli_tests)
+  string(REGEX REPLACE "\\.test$" "" name "${t}")
+  string(REPLACE "/" "." name "${name}")
+  add_test(NAME cli.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-cli-test.sh $<TARGET_FILE:scc> ${SCC_SAMPLES_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${t})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()

@@ -1,0 +1,7 @@
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
+add_executable(scc_unit_tests ${unit_sources})
+target_link_libraries(scc_unit_tests PRIVATE scc_check GTest::gtest_main GTest::gmock)
+target_compile_definitions(scc_unit_tests PRIVATE SCC_SAMPLES_DIR="${SCC_SAMPLES_DIR}"
+                                                  SCC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+scc_warnings(scc_unit_tests)
+gtest_discover_tests(scc_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
