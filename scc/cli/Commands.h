@@ -23,7 +23,7 @@ struct PackagePathOptions {
 struct DiagnosticOptions {
   std::string format = "text";  // text | json | sarif
   std::string color = "auto";   // auto | always | never
-  bool caret = true;
+  bool noCaret = false;
   bool werror = false;
 };
 

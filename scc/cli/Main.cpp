@@ -26,7 +26,7 @@ void addDiagnostics(CLI::App& app, DiagnosticOptions& o, bool withWerror) {
   app.add_option("--color", o.color, "Colour text diagnostics: auto, always or never")
       ->check(CLI::IsMember({"auto", "always", "never"}))
       ->type_name("WHEN");
-  app.add_flag("!--no-caret", o.caret, "Do not show the source line under each diagnostic");
+  app.add_flag("--no-caret", o.noCaret, "Do not show the source line under each diagnostic");
   if (withWerror) app.add_flag("--Werror", o.werror, "Treat warnings as errors (also spelt -Werror)");
 }
 

@@ -28,7 +28,7 @@ int Session::finish() {
     printSarif(std::cout, diags, SCC_VERSION);
   } else {
     TextOptions text;
-    text.caret = options_.caret;
+    text.caret = !options_.noCaret;
     text.color = options_.color == "always" || (options_.color == "auto" && isatty(STDERR_FILENO) != 0 &&
                                                 std::getenv("NO_COLOR") == nullptr);
     printText(std::cerr, diags, text);

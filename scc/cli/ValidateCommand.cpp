@@ -1,4 +1,5 @@
 // scc validate: schema and semantic checks of statechart groups.
+#include <algorithm>
 #include <filesystem>
 
 #include "scc/check/Validator.h"
@@ -7,6 +8,20 @@
 
 namespace scc::cli {
 namespace fs = std::filesystem;
+
+namespace {
+
+bool anyFileUnder(const std::vector<fs::path>& files, const fs::path& root) {
+  std::error_code ec;
+  fs::path base = fs::weakly_canonical(root, ec);
+  for (const fs::path& f : files) {
+    fs::path p = fs::weakly_canonical(f, ec);
+    if (std::mismatch(base.begin(), base.end(), p.begin(), p.end()).first == base.end()) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 int runValidate(const ValidateOptions& options) {
   Session session(options.diagnostics);
@@ -35,17 +50,9 @@ int runValidate(const ValidateOptions& options) {
   std::vector<const model::Group*> groups;
   for (const fs::path& root : roots) {
     auto found = session.workspace.groupsUnder(root);
-    bool failedHere = false;
-    if (found.empty()) {
-      for (const auto& d : session.diags.all()) {
-        if (d.loc.valid() && fs::path(session.sources.path(d.loc.file)).string().rfind(root.string(), 0) == 0) {
-          failedHere = true;
-        }
-      }
-      if (!failedHere) {
-        session.diags.report(Rule::NoGroupsFound, SourceLoc{session.sources.addPath(root.string()), 0, 0, 0},
-                             "no statechart group (*.scgxml) found here");
-      }
+    if (found.empty() && !anyFileUnder(session.workspace.groupFilesFound(), root)) {
+      session.diags.report(Rule::NoGroupsFound, SourceLoc{session.sources.addPath(root.string()), 0, 0, 0},
+                           "no statechart group (*.scgxml) found here");
     }
     groups.insert(groups.end(), found.begin(), found.end());
   }

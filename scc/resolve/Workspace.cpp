@@ -74,6 +74,7 @@ void Workspace::load() {
   for (const fs::path& p : groupFiles) {
     if (firstTime(p)) loadGroup(p);
   }
+  groupFiles_ = std::move(groupFiles);
 }
 
 void Workspace::loadGroup(const fs::path& path) {

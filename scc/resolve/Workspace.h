@@ -52,6 +52,8 @@ public:
   [[nodiscard]] std::vector<StateRef> statesWithUuid(std::string_view uuid) const;
   [[nodiscard]] StateRef stateInGroup(const model::Group& group, std::string_view uuid) const;
   [[nodiscard]] const model::ProfileTree& profiles() const { return profiles_; }
+  // Every *.scgxml file the scan found, whether or not it could be read.
+  [[nodiscard]] const std::vector<std::filesystem::path>& groupFilesFound() const { return groupFiles_; }
   [[nodiscard]] const std::vector<OrphanFile>& orphans() const { return orphans_; }
   // Group names whose .scgxml could not be read (named after the file), so that references to
   // them can say so instead of "not found".
@@ -75,6 +77,7 @@ private:
   SourceManager& sources_;
   DiagnosticEngine& diags_;
   std::vector<std::filesystem::path> roots_;
+  std::vector<std::filesystem::path> groupFiles_;
   std::vector<std::unique_ptr<model::Group>> groups_;
   std::vector<std::unique_ptr<model::Group>> duplicates_;
   std::map<std::string, const model::Group*, std::less<>> byName_;
