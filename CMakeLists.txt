@@ -36,6 +36,7 @@ set(SCC_SOURCE_PACKAGES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/packages")
 
 add_subdirectory(schemas)
 add_subdirectory(scc)
+add_subdirectory(runtime)
 
 if(SCC_BUILD_TESTS)
   enable_testing()
@@ -45,6 +46,9 @@ if(SCC_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
 
-install(DIRECTORY packages/ DESTINATION ${CMAKE_INSTALL_DATADIR}/scc/packages)
+install(DIRECTORY packages/ DESTINATION ${CMAKE_INSTALL_DATADIR}/scc/packages
+        PATTERN "*.cpp" EXCLUDE PATTERN "CMakeLists.txt" EXCLUDE)
 install(DIRECTORY man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
 install(DIRECTORY man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man5 FILES_MATCHING PATTERN "*.5")
+# Plugins of the packages scc ships.
+add_subdirectory(packages/SccUtility/source/SccUtility/statecharts/SccUtility)

@@ -1,7 +1,7 @@
 find_package(CLI11 CONFIG REQUIRED)
 
-add_library(scc_cli_commands STATIC Session.cpp ValidateCommand.cpp FormatCommand.cpp)
-target_link_libraries(scc_cli_commands PUBLIC scc_check)
+add_library(scc_cli_commands STATIC Session.cpp ValidateCommand.cpp FormatCommand.cpp RunCommand.cpp)
+target_link_libraries(scc_cli_commands PUBLIC scc_check scc_runtime)
 target_compile_definitions(scc_cli_commands PRIVATE SCC_VERSION="${PROJECT_VERSION}")
 scc_warnings(scc_cli_commands)
 

@@ -36,6 +36,22 @@ struct ValidateOptions {
 };
 int runValidate(const ValidateOptions& options);
 
+struct RunOptions {
+  PackagePathOptions paths;
+  DiagnosticOptions diagnostics;
+  std::optional<std::string> profile;
+  bool singleProcess = false;
+  std::vector<std::string> inputs;  // NAME=JSON
+  std::optional<std::string> trace;
+  std::optional<std::string> result;
+  std::optional<long> timeoutMs;
+  std::vector<std::string> plugins;      // --plugin FILE
+  std::vector<std::string> pluginPaths;  // --plugin-path DIR
+  std::string groupFile;
+  std::string state;
+};
+int runRun(const RunOptions& options);
+
 struct FormatOptions {
   DiagnosticOptions diagnostics;
   bool check = false;

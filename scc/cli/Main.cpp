@@ -53,6 +53,26 @@ int main(int argc, char** argv) {
   cmdValidate->add_option("PATH", validate.inputs, "Group file (*.scgxml), package folder or folder to search")
       ->required();
 
+  RunOptions run;
+  CLI::App* cmdRun = app.add_subcommand("run", "Execute a state of a group as the top-level state (validates first)");
+  addPackagePath(*cmdRun, run.paths);
+  addDiagnostics(*cmdRun, run.diagnostics, true);
+  cmdRun->add_option("--profile", run.profile, "Profile for defaults and configuration (default: Root)")
+      ->type_name("PROFILE");
+  cmdRun->add_flag("--single-process", run.singleProcess, "Run every group in this process (the only mode in this version)");
+  cmdRun->add_option("--input,-i", run.inputs, "Input of the top state, as JSON (5, \"text\", {\"x\":1,...}, [..]); repeatable")
+      ->type_name("NAME=JSON");
+  cmdRun->add_option("--trace", run.trace, "Write every event, state entry/exit and transition as JSON lines")
+      ->type_name("FILE.jsonl");
+  cmdRun->add_option("--result", run.result, "Write the end state, outputs and duration as JSON")->type_name("FILE.json");
+  cmdRun->add_option("--timeout-ms", run.timeoutMs, "Stop the run (onBreak) after N milliseconds; exit 3")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  cmdRun->add_option("--plugin", run.plugins, "Load this group plugin (lib<Group>Plugin.so); repeatable")->type_name("FILE");
+  cmdRun->add_option("--plugin-path", run.pluginPaths, "Folder searched for group plugins; repeatable")->type_name("DIR");
+  cmdRun->add_option("GROUPFILE", run.groupFile, "The group file (*.scgxml)")->required();
+  cmdRun->add_option("STATE", run.state, "The state to run")->required();
+
   FormatOptions format;
   CLI::App* cmdFormat = app.add_subcommand("format", "Rewrite statechart files in canonical (editor) form");
   addDiagnostics(*cmdFormat, format.diagnostics, false);
@@ -81,6 +101,7 @@ int main(int argc, char** argv) {
   try {
     if (cmdValidate->parsed()) return runValidate(validate);
     if (cmdFormat->parsed()) return runFormat(format);
+    if (cmdRun->parsed()) return runRun(run);
   } catch (const std::exception& e) {
     std::cerr << "scc: internal error: " << e.what() << '\n';
     return kExitInternal;

@@ -1,0 +1,266 @@
+#include "runtime/ProgramBuilder.h"
+
+#include <algorithm>
+#include <charconv>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "scc/io/ValueCodec.h"
+#include "scc/resolve/Resolver.h"
+#include "scc/support/Text.h"
+
+namespace scc::runtime {
+namespace {
+
+struct BuildError {
+  std::string message;
+};
+
+class Builder {
+public:
+  Builder(const resolve::Workspace& ws, const BuildOptions& options)
+      : ws_(ws), options_(options), program_(std::make_shared<Program>()) {
+    program_->setProfile(options.profile);
+    lineage_ = ws.profiles().lineage(options.profile);
+    if (lineage_.empty()) lineage_ = {options.profile};
+  }
+
+  std::shared_ptr<Program> build(const model::Group& group, std::string_view topName) {
+    const model::StateEntry* entry = group.findStateByName(topName);
+    if (entry == nullptr || !entry->state) {
+      std::vector<std::string> names;
+      for (const auto& e : group.states) {
+        if (e.state) names.push_back(e.state->name);
+      }
+      throw BuildError{"group '" + group.name + "' has no state '" + std::string(topName) + "'" +
+                       didYouMean(topName, names) + "; its states are " + quotedList(names)};
+    }
+    program_->setTop(&compile(group, *entry));
+    return program_;
+  }
+
+private:
+  const GroupRuntime& groupRuntime(const model::Group& g) {
+    auto it = groups_.find(&g);
+    if (it != groups_.end()) return *it->second;
+    GroupRuntime& gr = program_->addGroup();
+    gr.name = g.name;
+    gr.package = g.package;
+    std::vector<std::string> rootFirst(lineage_.rbegin(), lineage_.rend());
+    gr.properties = mergedProperties(g, rootFirst);
+    for (const model::Proxy& p : g.proxies) gr.proxies.push_back(p.value);
+    groups_.emplace(&g, &gr);
+    return gr;
+  }
+
+  std::optional<Value> defaultFor(const model::Parameter& p, const model::Type& type, const StateSpec& owner) {
+    const model::DefaultValue* chosen = nullptr;
+    for (const std::string& profile : lineage_) {
+      for (const model::DefaultValue& d : p.defaults) {
+        if (d.profile && *d.profile == profile) chosen = &d;
+      }
+      if (chosen != nullptr) break;
+    }
+    if (chosen == nullptr) {
+      for (const model::DefaultValue& d : p.defaults) {
+        if (!d.profile) chosen = &d;
+      }
+    }
+    if (chosen == nullptr) return std::nullopt;
+    auto v = io::parseArmarXValue(chosen->value, type);
+    if (!v) throw BuildError{"state '" + owner.name + "': default of '" + p.name + "' is invalid: " + v.error().message};
+    return std::move(*v);
+  }
+
+  void compileParams(const std::vector<model::Parameter>& params, ParamTable& table, const StateSpec& owner) {
+    for (const model::Parameter& p : params) {
+      ParamSpec ps;
+      ps.name = p.name;
+      ps.type = p.parsedType();
+      if (!ps.type.valid()) throw BuildError{"state '" + owner.name + "': parameter '" + p.name + "' has unknown type"};
+      ps.optional = p.isOptional();
+      ps.defaultValue = defaultFor(p, ps.type, owner);
+      table.params.push_back(std::move(ps));
+    }
+  }
+
+  StateSpec& compile(const model::Group& group, const model::StateEntry& entry) {
+    const model::State& state = *entry.state;
+    auto key = std::make_pair(&group, state.uuid);
+    if (auto it = specs_.find(key); it != specs_.end()) {
+      if (inProgress_.contains(it->second)) {
+        throw BuildError{"state '" + state.name + "' contains itself (run scc validate for the cycle)"};
+      }
+      return *it->second;
+    }
+    StateSpec& spec = program_->addState();
+    specs_.emplace(key, &spec);
+    inProgress_.insert(&spec);
+    spec.name = state.name;
+    spec.uuid = state.uuid;
+    spec.group = &groupRuntime(group);
+    compileParams(state.inputs, spec.inputs, spec);
+    compileParams(state.outputs, spec.outputs, spec);
+    compileParams(state.locals, spec.locals, spec);
+    for (const std::string& e : state.raisableEvents()) spec.events.push_back(program_->internEvent(e));
+    if (options_.registry != nullptr) {
+      if (const StateClass* cls = options_.registry->find(group.name, state.name)) {
+        spec.factory = cls->factory;
+        spec.hasRun = cls->overridesRun;
+      }
+    }
+    for (const model::Substate& sub : state.substates) spec.substates.push_back(compileSubstate(group, state, sub));
+    if (state.startState) {
+      spec.start = indexOf(state, state.startState->substateName);
+      const SubstateSpec& first = spec.substates[spec.start];
+      spec.startCopies = compileCopies(state.startState->mappings, spec, nullptr,
+                                       first.state != nullptr ? &first.state->inputs : nullptr);
+    }
+    for (const model::Transition& t : state.transitions) {
+      TransitionSpec ts;
+      ts.from = indexOf(state, t.from);
+      ts.to = indexOf(state, t.to);
+      ts.event = program_->internEvent(t.eventName);
+      const StateSpec* source = spec.substates[ts.from].state;
+      const StateSpec* target = spec.substates[ts.to].state;
+      ts.intoTarget = compileCopies(t.mappings, spec, source, target != nullptr ? &target->inputs : nullptr);
+      ts.toLocal = compileCopies(t.toParentsLocal, spec, source, &spec.locals);
+      ts.toOutput = compileCopies(t.toParentsOutput, spec, source, &spec.outputs);
+      spec.substates[ts.from].outgoing.emplace_back(ts.event, static_cast<std::uint32_t>(spec.transitions.size()));
+      spec.transitions.push_back(std::move(ts));
+    }
+    for (SubstateSpec& sub : spec.substates) std::sort(sub.outgoing.begin(), sub.outgoing.end());
+    if (state.timeout) {
+      std::uint32_t ms = 0;
+      std::from_chars(state.timeout->ms.data(), state.timeout->ms.data() + state.timeout->ms.size(), ms);
+      spec.timeout = std::make_pair(program_->internEvent(state.timeout->event), ms);
+    }
+    for (const model::Condition& c : state.conditions) {
+      auto term = model::parseConditionTerm(c.expression);
+      if (!term) throw BuildError{"state '" + state.name + "': condition does not parse: " + term.error().message};
+      spec.conditions.push_back({program_->internEvent(c.event), c.expression, std::move(*term)});
+    }
+    inProgress_.erase(&spec);
+    return spec;
+  }
+
+  std::uint32_t indexOf(const model::State& state, const std::string& name) {
+    for (std::size_t k = 0; k < state.substates.size(); ++k) {
+      if (state.substates[k].name == name) return static_cast<std::uint32_t>(k);
+    }
+    throw BuildError{"state '" + state.name + "' has no substate '" + name + "' (run scc validate)"};
+  }
+
+  SubstateSpec compileSubstate(const model::Group& group, const model::State& state, const model::Substate& sub) {
+    SubstateSpec s;
+    s.name = sub.name;
+    resolve::ResolvedSubstate r = resolve::resolveSubstate(ws_, group, sub);
+    switch (sub.kind) {
+      case model::SubstateKind::End:
+        s.kind = SubstateKind::End;
+        s.endEvent = program_->internEvent(sub.event);
+        return s;
+      case model::SubstateKind::DynamicRemote:
+        s.kind = SubstateKind::Dynamic;
+        return s;
+      case model::SubstateKind::Local: s.kind = SubstateKind::Local; break;
+      case model::SubstateKind::Remote:
+        s.kind = SubstateKind::Remote;
+        s.remoteGroup = r.groupName;
+        break;
+    }
+    if (!r.ok()) {
+      throw BuildError{"state '" + state.name + "': substate '" + sub.name + "' does not resolve (run scc validate)"};
+    }
+    s.state = &compile(*r.target.group, *r.target.entry);
+    return s;
+  }
+
+  std::vector<Copy> compileCopies(const model::ParameterMappingList& mappings, const StateSpec& parent,
+                                  const StateSpec* source, const ParamTable* target) {
+    std::vector<Copy> out;
+    if (target == nullptr) return out;  // into an end state or a dynamic state: nothing typed to copy
+    for (const model::ParameterMapping& m : mappings) {
+      Copy c;
+      c.to = target->find(m.to);
+      if (c.to == kNone) throw BuildError{"state '" + parent.name + "': mapping target '" + m.to + "' is unknown"};
+      if (m.convert) c.convert = model::findConversion(*m.convert);
+      switch (m.sourceType()) {
+        case model::SourceType::Parent:
+          c.source = CopySource::ParentInput;
+          c.from = parent.inputs.find(m.from);
+          if (c.from == kNone) {
+            c.source = CopySource::ParentLocal;
+            c.from = parent.locals.find(m.from);
+          }
+          break;
+        case model::SourceType::Output:
+          c.source = CopySource::SourceOutput;
+          c.from = source != nullptr ? source->outputs.find(m.from) : kNone;
+          break;
+        case model::SourceType::Event:
+          c.source = CopySource::EventParam;
+          c.from = program_->internName(m.from);
+          break;
+        case model::SourceType::Value: {
+          c.source = CopySource::Constant;
+          auto v = io::parseAnyValue(m.value.value_or(""), target->params[c.to].type);
+          if (!v) throw BuildError{"state '" + parent.name + "': value for '" + m.to + "': " + v.error().message};
+          c.from = program_->addConstant(std::move(*v));
+          break;
+        }
+        case model::SourceType::DataField:
+          c.source = CopySource::DataField;
+          c.from = program_->internName(m.from);
+          break;
+        case model::SourceType::Unknown:
+          throw BuildError{"state '" + parent.name + "': unknown sourceType '" + m.sourceTypeText + "'"};
+      }
+      if (c.from == kNone) throw BuildError{"state '" + parent.name + "': mapping source '" + m.from + "' is unknown"};
+      out.push_back(c);
+    }
+    return out;
+  }
+
+  const resolve::Workspace& ws_;
+  const BuildOptions& options_;
+  std::shared_ptr<Program> program_;
+  std::vector<std::string> lineage_;
+  std::map<std::pair<const model::Group*, std::string>, StateSpec*> specs_;
+  std::set<const StateSpec*> inProgress_;
+  std::map<const model::Group*, GroupRuntime*> groups_;
+};
+
+}  // namespace
+
+std::unordered_map<std::string, std::string> mergedProperties(const model::Group& group,
+                                                               const std::vector<std::string>& lineage) {
+  std::unordered_map<std::string, std::string> out;
+  for (const std::string& profile : lineage) {
+    for (const model::Configuration& c : group.configurations) {
+      if (c.profileName != profile) continue;
+      std::istringstream lines(c.text);
+      std::string line;
+      while (std::getline(lines, line)) {
+        std::string_view l = trim(line);
+        if (l.empty() || l.front() == '#') continue;
+        std::size_t eq = l.find('=');
+        if (eq == std::string_view::npos) continue;
+        out[std::string(trim(l.substr(0, eq)))] = std::string(trim(l.substr(eq + 1)));
+      }
+    }
+  }
+  return out;
+}
+
+Expected<std::shared_ptr<Program>> buildProgram(const resolve::Workspace& ws, const model::Group& group,
+                                                std::string_view topState, const BuildOptions& options) {
+  try {
+    return Builder(ws, options).build(group, topState);
+  } catch (const BuildError& e) {
+    return Error{e.message};
+  }
+}
+
+}  // namespace scc::runtime

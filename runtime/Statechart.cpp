@@ -1,0 +1,560 @@
+#include "runtime/Statechart.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "runtime/Conversions.h"
+#include "runtime/Dispatch.h"
+#include "runtime/Trace.h"
+#include "runtime/UserState.h"
+
+namespace scc::runtime {
+
+DispatchState& dispatchState() {
+  thread_local DispatchState state;
+  return state;
+}
+
+namespace {
+
+double millisSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Holds a level's process lock for the current thread (top-down acquisition only).
+class LevelLock {
+public:
+  explicit LevelLock(Level& level) : level_(level) {
+    level_.processMutex.lock();
+    level_.owner.store(std::this_thread::get_id(), std::memory_order_relaxed);
+    ++dispatchState().depth;
+  }
+  ~LevelLock() {
+    --dispatchState().depth;
+    level_.owner.store(std::thread::id(), std::memory_order_relaxed);
+    level_.processMutex.unlock();
+  }
+  LevelLock(const LevelLock&) = delete;
+  LevelLock& operator=(const LevelLock&) = delete;
+
+private:
+  Level& level_;
+};
+
+// Locks an instance's parameters when a run() thread may touch them.
+class ParamGuard {
+public:
+  explicit ParamGuard(Instance& i) : mutex_(i.spec.hasRun ? &i.paramMutex : nullptr) {
+    if (mutex_ != nullptr) mutex_->lock();
+  }
+  ~ParamGuard() {
+    if (mutex_ != nullptr) mutex_->unlock();
+  }
+  ParamGuard(const ParamGuard&) = delete;
+  ParamGuard& operator=(const ParamGuard&) = delete;
+
+private:
+  std::mutex* mutex_;
+};
+
+std::string typeMismatch(const std::string& state, const ParamSpec& p, const Value& v) {
+  return "state '" + state + "': input '" + p.name + "' must be " + p.type.docName() + ", got " +
+         (v.isSet() ? v.type().docName() : std::string("no value"));
+}
+
+}  // namespace
+
+Statechart::Statechart(std::shared_ptr<const Program> program, const ComponentDirectory* components)
+    : program_(std::move(program)), components_(components) {
+  if (program_->top() == nullptr) throw std::invalid_argument("program has no top state");
+  root_ = std::make_unique<Instance>(*program_->top(), nullptr, 0, program_->top()->name);
+}
+
+Statechart::~Statechart() {
+  stop();
+  timers_.shutdown();  // no timer callback may post once members start to go
+  pool_.waitIdle(std::chrono::seconds(5));
+}
+
+StatechartContext& Statechart::context(const GroupRuntime& group) {
+  std::lock_guard lock(contextsMutex_);
+  for (auto& c : contexts_) {
+    if (c->groupName() == group.name) return *c;
+  }
+  return *contexts_.emplace_back(std::make_unique<StatechartContext>(group, components_));
+}
+
+Level& Statechart::levelOf(const Instance& source) { return source.parent != nullptr ? *source.parent->level : top_; }
+
+// --- starting, waiting, stopping -------------------------------------------------------------
+
+void Statechart::start(const std::vector<std::pair<std::string, Value>>& inputs) {
+  started_ = std::chrono::steady_clock::now();
+  {
+    LevelLock lock(top_);
+    Instance& r = *root_;
+    r.nextInputs.reset();
+    std::string error;
+    for (const auto& [name, value] : inputs) {
+      std::uint32_t slot = r.spec.inputs.find(name);
+      if (slot == kNone) {
+        error = "state '" + r.spec.name + "' has no input '" + name + "'";
+        continue;
+      }
+      r.nextInputs.values[slot] = value;
+    }
+    enter(r, error);
+  }
+  drainPending();
+}
+
+bool Statechart::finished() const {
+  std::lock_guard lock(resultMutex_);
+  return result_.has_value();
+}
+
+RunResult Statechart::wait(std::optional<std::chrono::milliseconds> timeout) {
+  {
+    std::unique_lock lock(resultMutex_);
+    auto done = [this] { return result_.has_value(); };
+    if (timeout) {
+      if (!resultChanged_.wait_for(lock, *timeout, done)) {
+        lock.unlock();
+        stop(RunResult::Outcome::TimedOut);
+        lock.lock();
+      }
+    } else {
+      resultChanged_.wait(lock, done);
+    }
+  }
+  // Give run() threads that are still returning a moment; one that ignores
+  // isRunningTaskStopped() does not hold up the result.
+  pool_.waitIdle(std::chrono::seconds(2));
+  std::lock_guard lock(resultMutex_);
+  return *result_;
+}
+
+void Statechart::stop(RunResult::Outcome why) {
+  {
+    LevelLock lock(top_);
+    {
+      std::lock_guard guard(resultMutex_);
+      if (result_) return;
+    }
+    if (root_->active.load()) {
+      leave(*root_, true);
+      resetParameters(*root_);
+    }
+    RunResult r;
+    r.outcome = why;
+    r.reason = why == RunResult::Outcome::TimedOut ? "the run timed out" : "the run was stopped";
+    r.durationMs = millisSince(started_);
+    std::lock_guard guard(resultMutex_);
+    result_ = std::move(r);
+  }
+  resultChanged_.notify_all();
+  timers_.clear();
+}
+
+// --- posting and draining ---------------------------------------------------------------------
+
+void Statechart::post(Event e) {
+  if (trace_ != nullptr) trace_->eventSent(e);
+  Instance* parent = e.source->parent;
+  Level& level = levelOf(*e.source);
+  {
+    std::lock_guard lock(level.queueMutex);
+    level.queue.push(std::move(e));
+  }
+  DispatchState& ds = dispatchState();
+  ds.pending.push_back({this, &level, parent});
+  if (ds.depth == 0) drainPending();
+}
+
+void Statechart::drainPending() {
+  DispatchState& ds = dispatchState();
+  while (!ds.pending.empty()) {
+    PendingDrain p = ds.pending.back();
+    ds.pending.pop_back();
+    p.chart->drain(*p.level, p.parent);
+  }
+}
+
+void Statechart::drain(Level& level, Instance* parent) {
+  while (true) {
+    if (!level.processMutex.try_lock()) return;  // its holder re-checks the queue after unlocking
+    level.owner.store(std::this_thread::get_id(), std::memory_order_relaxed);
+    ++dispatchState().depth;
+    while (true) {
+      Event e;
+      {
+        std::lock_guard lock(level.queueMutex);
+        if (level.queue.empty()) break;
+        e = level.queue.pop();
+      }
+      if (parent != nullptr) {
+        process(parent, e);
+      } else {
+        processTop(e);
+      }
+    }
+    --dispatchState().depth;
+    level.owner.store(std::thread::id(), std::memory_order_relaxed);
+    level.processMutex.unlock();
+    std::lock_guard lock(level.queueMutex);
+    if (level.queue.empty()) return;  // else an event arrived while we were unlocking
+  }
+}
+
+void Statechart::drop(const Event& e, const char* why) {
+  dropped_.fetch_add(1, std::memory_order_relaxed);
+  if (trace_ != nullptr) trace_->eventDropped(e, why);
+}
+
+// --- processing -----------------------------------------------------------------------------------
+
+void Statechart::process(Instance* parent, Event& e) {
+  Instance& source = *e.source;
+  if (!parent->active.load(std::memory_order_acquire) || parent->activeChild != source.indexInParent ||
+      !source.isVisit(e.generation)) {
+    drop(e, "the state it is for was left");
+    return;
+  }
+  processed_.fetch_add(1, std::memory_order_relaxed);
+  if (trace_ != nullptr) trace_->eventProcessed(e, parent->path);
+  const SubstateSpec& sub = parent->spec.substates[source.indexInParent];
+  std::uint32_t t = sub.transitionFor(e.id);
+  if (t == kNone) {
+    if (e.id == kFailure) {
+      unhandledFailure(*parent, source, e);
+    } else {
+      drop(e, "no transition for this event");
+    }
+    return;
+  }
+  takeTransition(*parent, source, parent->spec.transitions[t], e);
+}
+
+void Statechart::processTop(Event& e) {
+  Instance& r = *root_;
+  {
+    std::lock_guard guard(resultMutex_);
+    if (result_ || !r.isVisit(e.generation)) {
+      drop(e, "the run is over");
+      return;
+    }
+  }
+  processed_.fetch_add(1, std::memory_order_relaxed);
+  if (trace_ != nullptr) trace_->eventProcessed(e, "");
+  leave(r, false);
+  RunResult result;
+  result.event = program_->eventName(e.id);
+  result.endState = e.endState != kNone ? r.spec.substates[e.endState].name : result.event;
+  result.outcome = e.id == kFailure ? RunResult::Outcome::Failed : RunResult::Outcome::Finished;
+  result.reason = e.reason;
+  for (std::size_t k = 0; k < r.spec.outputs.size(); ++k) {
+    if (r.outputs.values[k].isSet()) result.outputs.emplace_back(r.spec.outputs.params[k].name, r.outputs.values[k]);
+  }
+  result.durationMs = millisSince(started_);
+  resetParameters(r);
+  {
+    std::lock_guard guard(resultMutex_);
+    result_ = std::move(result);
+  }
+  resultChanged_.notify_all();
+}
+
+void Statechart::unhandledFailure(Instance& parent, Instance& source, const Event& e) {
+  // No transition handles the failure: the parent fails too (paper: Failure propagates).
+  leave(source, false);
+  resetParameters(source);
+  parent.activeChild = kNone;
+  std::string reason = e.reason.empty() ? "'" + source.path + "' failed" : e.reason;
+  if (trace_ != nullptr) trace_->note("failure.propagated", parent.path, reason);
+  Event up;
+  up.id = kFailure;
+  up.source = &parent;
+  up.generation = parent.generation.load(std::memory_order_relaxed);
+  up.reason = std::move(reason);
+  post(std::move(up));
+}
+
+void Statechart::takeTransition(Instance& parent, Instance& source, const TransitionSpec& t, const Event& e) {
+  leave(source, false);
+  std::string error;
+  const SubstateSpec& target = parent.spec.substates[t.to];
+  Instance* next = target.kind == SubstateKind::End ? nullptr : &parent.child(t.to);
+  {
+    ParamGuard parentGuard(parent);
+    ParamGuard sourceGuard(source);  // a stale run() of the source may still write
+    copy(t.toLocal, parent, &source, &e, parent.locals, parent.spec.locals, error);
+    copy(t.toOutput, parent, &source, &e, parent.outputs, parent.spec.outputs, error);
+    if (next != nullptr) {
+      next->nextInputs.reset();
+      copy(t.intoTarget, parent, &source, &e, next->nextInputs, next->spec.inputs, error);
+    }
+  }
+  if (trace_ != nullptr) trace_->transition(parent, parent.spec.substates[t.from].name, target.name, e);
+  if (target.kind == SubstateKind::End) {
+    resetParameters(source);
+    parent.activeChild = kNone;
+    Event up;
+    up.id = target.endEvent;
+    up.source = &parent;
+    up.generation = parent.generation.load(std::memory_order_relaxed);
+    up.endState = t.to;
+    if (!error.empty()) {
+      up.id = kFailure;
+      up.reason = error;
+    }
+    post(std::move(up));
+    return;
+  }
+  resetParameters(source);  // after the copies: a self-transition maps the source's outputs
+  parent.activeChild = t.to;
+  enter(*next, error);
+}
+
+// --- entering and leaving -------------------------------------------------------------------------
+
+void Statechart::enter(Instance& i, std::string copyError) {
+  std::uint64_t g = nextGeneration_.fetch_add(1, std::memory_order_relaxed) + 1;
+  const StateSpec& spec = i.spec;
+  std::string error = std::move(copyError);
+  {
+    ParamGuard guard(i);
+    std::swap(i.inputs, i.nextInputs);
+    for (std::size_t k = 0; k < spec.inputs.size(); ++k) {
+      const ParamSpec& p = spec.inputs.params[k];
+      Value& v = i.inputs.values[k];
+      if (!v.isSet() && p.defaultValue) v = *p.defaultValue;
+      if (!error.empty()) continue;
+      if (!v.isSet()) {
+        if (!p.optional) {
+          error = "state '" + i.path + "': required input '" + p.name + "' (" + p.type.docName() +
+                  ") has no value: it is not mapped and has no default for profile '" + program_->profile() + "'";
+        }
+      } else if (v.type() != p.type) {
+        error = typeMismatch(i.path, p, v);
+      }
+    }
+    for (std::size_t k = 0; k < spec.locals.size(); ++k) {
+      if (spec.locals.params[k].defaultValue) i.locals.values[k] = *spec.locals.params[k].defaultValue;
+    }
+    for (std::size_t k = 0; k < spec.outputs.size(); ++k) {
+      if (spec.outputs.params[k].defaultValue) i.outputs.values[k] = *spec.outputs.params[k].defaultValue;
+    }
+  }
+  i.activeChild = kNone;
+  i.userEntered = false;
+  i.enteredAt = std::chrono::steady_clock::now();
+  i.generation.store(g, std::memory_order_release);
+  i.active.store(true, std::memory_order_release);
+  if (trace_ != nullptr) trace_->stateEntered(i);
+  if (!error.empty()) {
+    fail(i, g, std::move(error));
+    return;
+  }
+  if (spec.factory != nullptr && !i.user) {
+    i.user = spec.factory();
+    i.user->instance_ = &i;
+    i.user->chart_ = this;
+  }
+  if (i.user) {
+    i.userEntered = true;
+    try {
+      i.user->onEnter();
+    } catch (const std::exception& ex) {
+      fail(i, g, "state '" + i.path + "' onEnter: " + ex.what());
+      return;
+    } catch (...) {
+      fail(i, g, "state '" + i.path + "' onEnter threw an exception");
+      return;
+    }
+  }
+  if (spec.timeout) {
+    EventId event = spec.timeout->first;
+    timers_.schedule(std::chrono::milliseconds(spec.timeout->second), [this, &i, g, event] {
+      if (!i.isVisit(g)) return;
+      Event e;
+      e.id = event;
+      e.source = &i;
+      e.generation = g;
+      post(std::move(e));
+    });
+  }
+  if (!spec.conditions.empty()) {
+    for (const ConditionSpec& c : spec.conditions) {
+      std::string why;
+      if (conditions_ == nullptr) {
+        fail(i, g, "state '" + i.path + "' installs the condition '" + c.expression +
+                       "', but no observers run (start scc run with a scenario or the robot components)");
+        return;
+      }
+      EventId event = c.event;
+      std::uint64_t handle = conditions_->install(c, i.user.get(), [this, &i, g, event] {
+        if (!i.isVisit(g)) return;
+        Event e;
+        e.id = event;
+        e.source = &i;
+        e.generation = g;
+        post(std::move(e));
+      }, why);
+      if (handle == 0) {
+        fail(i, g, "state '" + i.path + "': condition '" + c.expression + "': " + why);
+        return;
+      }
+      i.conditionHandles.push_back(handle);
+    }
+  }
+  if (spec.hasSubstates()) enterChildren(i);
+  if (spec.hasRun && i.user && i.isVisit(g)) startRun(i, g);
+}
+
+void Statechart::enterChildren(Instance& i) {
+  const StateSpec& spec = i.spec;
+  Level& level = *i.level;
+  {
+    LevelLock lock(level);
+    if (spec.start == kNone) return;
+    Instance& first = i.child(spec.start);
+    first.nextInputs.reset();
+    std::string error;
+    {
+      ParamGuard guard(i);
+      copy(spec.startCopies, i, nullptr, nullptr, first.nextInputs, first.spec.inputs, error);
+    }
+    const SubstateSpec& sub = spec.substates[spec.start];
+    if (sub.kind == SubstateKind::End) {
+      // The start state is an end state: this state ends at once.
+      Event up;
+      up.id = sub.endEvent;
+      up.source = &i;
+      up.generation = i.generation.load(std::memory_order_relaxed);
+      up.endState = spec.start;
+      post(std::move(up));
+      return;
+    }
+    i.activeChild = spec.start;
+    enter(first, error);
+  }
+  // Events the children raised while entering wait in this level's queue.
+  dispatchState().pending.push_back({this, &level, &i});
+}
+
+void Statechart::startRun(Instance& i, std::uint64_t g) {
+  pool_.submit([this, &i, g] {
+    DispatchState& ds = dispatchState();
+    ds.runInstance = &i;
+    ds.runGeneration = g;
+    try {
+      if (i.isVisit(g)) i.user->run();
+    } catch (const std::exception& ex) {
+      if (i.isVisit(g)) fail(i, g, "state '" + i.path + "' run: " + ex.what());
+    } catch (...) {
+      if (i.isVisit(g)) fail(i, g, "state '" + i.path + "' run threw an exception");
+    }
+    ds.runInstance = nullptr;
+    ds.runGeneration = 0;
+  });
+}
+
+void Statechart::leave(Instance& i, bool broken) {
+  if (!i.active.load(std::memory_order_acquire)) return;
+  // Leaf first: break the active substate (and its substates) before this state's own exit.
+  if (i.level) {
+    LevelLock lock(*i.level);
+    if (Instance* child = i.activeChildInstance()) {
+      leave(*child, true);
+      resetParameters(*child);
+      i.activeChild = kNone;
+    }
+  }
+  i.active.store(false, std::memory_order_release);  // run() sees isRunningTaskStopped()
+  for (std::uint64_t handle : i.conditionHandles) conditions_->remove(handle);
+  i.conditionHandles.clear();
+  if (i.user && i.userEntered) {
+    i.userEntered = false;
+    try {
+      if (broken) {
+        i.user->onBreak();
+      } else {
+        i.user->onExit();
+      }
+    } catch (const std::exception& ex) {
+      if (trace_ != nullptr) trace_->note(broken ? "onBreak.exception" : "onExit.exception", i.path, ex.what());
+    } catch (...) {
+      if (trace_ != nullptr) trace_->note(broken ? "onBreak.exception" : "onExit.exception", i.path, "unknown");
+    }
+  }
+  if (trace_ != nullptr) trace_->stateLeft(i, broken, millisSince(i.enteredAt));
+}
+
+void Statechart::resetParameters(Instance& i) {
+  ParamGuard guard(i);
+  i.inputs.reset();
+  i.locals.reset();
+  i.outputs.reset();
+}
+
+void Statechart::fail(Instance& i, std::uint64_t g, std::string reason) {
+  Event e;
+  e.id = kFailure;
+  e.source = &i;
+  e.generation = g;
+  e.reason = std::move(reason);
+  post(std::move(e));
+}
+
+// --- parameter copies --------------------------------------------------------------------------
+
+bool Statechart::copy(const std::vector<Copy>& copies, Instance& parent, Instance* source, const Event* e,
+                      ParamValues& target, const ParamTable& targetTable, std::string& error) {
+  for (const Copy& c : copies) {
+    const Value* from = nullptr;
+    std::optional<Value> owned;
+    switch (c.source) {
+      case CopySource::ParentInput: from = &parent.inputs.values[c.from]; break;
+      case CopySource::ParentLocal: from = &parent.locals.values[c.from]; break;
+      case CopySource::SourceOutput:
+        if (source != nullptr) from = &source->outputs.values[c.from];
+        break;
+      case CopySource::Constant: from = &program_->constant(c.from); break;
+      case CopySource::EventParam:
+        if (e != nullptr) {
+          const std::string& name = program_->name(c.from);
+          for (const auto& [n, v] : e->params) {
+            if (n == name) from = &v;
+          }
+        }
+        break;
+      case CopySource::DataField:
+        if (datafields_ != nullptr) owned = datafields_->read(program_->name(c.from));
+        if (owned) {
+          from = &*owned;
+        } else if (error.empty()) {
+          error = "datafield '" + program_->name(c.from) + "' is not available";
+        }
+        break;
+    }
+    if (from == nullptr || !from->isSet()) continue;  // unset sources leave the target unset
+    if (c.convert) {
+      owned = convertValue(*c.convert, *from);
+      if (!owned && error.empty()) {
+        error = "cannot convert " + from->type().docName() + " with '" +
+                std::string(model::knownConversions()[static_cast<std::size_t>(*c.convert)].name) + "'";
+      }
+      if (!owned) continue;
+      from = &*owned;
+    }
+    if (from->type() != targetTable.params[c.to].type && error.empty()) {
+      error = "mapping into '" + targetTable.params[c.to].name + "' (" + targetTable.params[c.to].type.docName() +
+              ") got a " + from->type().docName();
+      continue;
+    }
+    target.values[c.to] = *from;
+  }
+  return error.empty();
+}
+
+}  // namespace scc::runtime

@@ -1,0 +1,135 @@
+#pragma once
+// Executes a Program (paper section 3): enters the top state with its inputs, processes events
+// level by level, and ends when the top state reaches an end state (or fails, or is stopped).
+//
+// Concurrency: every statechart level (a state with substates) has a queue and a process lock.
+// The thread that posts an event processes it at once when the level is free (no thread
+// hand-off); events posted while a thread is processing are queued and processed after the
+// current transition (run to completion). Level locks are only ever taken top-down, and a
+// thread never processes a parent while it holds a child's lock, so there is no deadlock.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/Event.h"
+#include "runtime/Instance.h"
+#include "runtime/Program.h"
+#include "runtime/StatechartContext.h"
+#include "runtime/TimerService.h"
+#include "runtime/WorkerPool.h"
+
+namespace scc::runtime {
+
+class Trace;
+
+struct RunResult {
+  enum class Outcome { Finished, Failed, TimedOut, Stopped };
+  Outcome outcome = Outcome::Stopped;
+  std::string endState;  // the end state reached (or the event the top state raised itself)
+  std::string event;     // the event the top state raised
+  std::string reason;    // why it failed
+  std::vector<std::pair<std::string, Value>> outputs;
+  double durationMs = 0;
+  [[nodiscard]] bool ok() const { return outcome == Outcome::Finished; }
+};
+
+// Optional services a run may have: observers for DataField mappings and conditions.
+class DatafieldSource {
+public:
+  virtual ~DatafieldSource() = default;
+  // The current value of "Observer.channel.datafield", or nullopt.
+  [[nodiscard]] virtual std::optional<Value> read(std::string_view datafield) const = 0;
+};
+
+class ConditionService {
+public:
+  virtual ~ConditionService() = default;
+  // Installs the condition for a state's visit; `fire` posts the event. Returns a handle.
+  virtual std::uint64_t install(const ConditionSpec& spec, const UserState* owner,
+                                std::function<void()> fire, std::string& error) = 0;
+  virtual void remove(std::uint64_t handle) = 0;
+};
+
+class Statechart {
+public:
+  explicit Statechart(std::shared_ptr<const Program> program, const ComponentDirectory* components = nullptr);
+  ~Statechart();
+  Statechart(const Statechart&) = delete;
+  Statechart& operator=(const Statechart&) = delete;
+
+  void setTrace(Trace* trace) { trace_ = trace; }
+  void setDatafieldSource(const DatafieldSource* source) { datafields_ = source; }
+  void setConditionService(ConditionService* service) { conditions_ = service; }
+
+  // Enters the top state. Inputs not given take their defaults for the profile; a required
+  // input that has neither makes the top state fail.
+  void start(const std::vector<std::pair<std::string, Value>>& inputs);
+  // Waits for the end of the run; on timeout the chart is broken (onBreak) and TimedOut.
+  RunResult wait(std::optional<std::chrono::milliseconds> timeout = std::nullopt);
+  // Breaks the running chart (Ctrl-C, timeout); returns at once if it is over.
+  void stop(RunResult::Outcome why = RunResult::Outcome::Stopped);
+  [[nodiscard]] bool finished() const;
+
+  // Posts an event; thread-safe. Processes it on the calling thread when its level is free.
+  void post(Event event);
+
+  [[nodiscard]] const Program& program() const { return *program_; }
+  [[nodiscard]] Instance& root() { return *root_; }
+  StatechartContext& context(const GroupRuntime& group);
+  WorkerPool& pool() { return pool_; }
+  TimerService& timers() { return timers_; }
+  [[nodiscard]] Trace* trace() const { return trace_; }
+
+  // Counters, for tests and benchmarks.
+  [[nodiscard]] std::uint64_t eventsProcessed() const { return processed_.load(); }
+  [[nodiscard]] std::uint64_t eventsDropped() const { return dropped_.load(); }
+
+private:
+  friend class UserState;
+  Level& levelOf(const Instance& source);
+  void drainPending();
+  void drain(Level& level, Instance* parent);
+  void process(Instance* parent, Event& e);
+  void processTop(Event& e);
+  void takeTransition(Instance& parent, Instance& source, const TransitionSpec& t, const Event& e);
+  void unhandledFailure(Instance& parent, Instance& source, const Event& e);
+  void enter(Instance& i, std::string copyError = {});
+  void enterChildren(Instance& i);
+  void leave(Instance& i, bool broken);
+  void resetParameters(Instance& i);
+  void fail(Instance& i, std::uint64_t generation, std::string reason);
+  bool copy(const std::vector<Copy>& copies, Instance& parent, Instance* source, const Event* e,
+            ParamValues& target, const ParamTable& targetTable, std::string& error);
+  void startRun(Instance& i, std::uint64_t generation);
+  void drop(const Event& e, const char* why);
+
+  std::shared_ptr<const Program> program_;
+  const ComponentDirectory* components_;
+  std::unique_ptr<Instance> root_;
+  Level top_;  // the level that processes the top state's own events
+  std::vector<std::unique_ptr<StatechartContext>> contexts_;
+  std::mutex contextsMutex_;
+  Trace* trace_ = nullptr;
+  const DatafieldSource* datafields_ = nullptr;
+  ConditionService* conditions_ = nullptr;
+  std::atomic<std::uint64_t> nextGeneration_{0};
+  std::atomic<std::uint64_t> processed_{0};
+  std::atomic<std::uint64_t> dropped_{0};
+
+  mutable std::mutex resultMutex_;
+  std::condition_variable resultChanged_;
+  std::optional<RunResult> result_;
+  std::chrono::steady_clock::time_point started_;
+
+  // Declared last: destroyed first, so no run() or timer outlives the instances.
+  TimerService timers_;
+  WorkerPool pool_;
+};
+
+}  // namespace scc::runtime

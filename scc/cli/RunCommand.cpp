@@ -1,0 +1,211 @@
+// scc run: validate, load the group plugins, and execute one state as the top-level state.
+#include <pthread.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "runtime/PluginLoader.h"
+#include "runtime/ProgramBuilder.h"
+#include "runtime/Statechart.h"
+#include "runtime/Trace.h"
+#include "scc/check/Validator.h"
+#include "scc/cli/Commands.h"
+#include "scc/cli/Session.h"
+#include "scc/io/ValueCodec.h"
+#include "scc/resolve/Resolver.h"
+#include "scc/support/Text.h"
+
+namespace scc::cli {
+namespace fs = std::filesystem;
+using runtime::RunResult;
+
+namespace {
+
+int usageError(const std::string& message) {
+  std::cerr << "scc run: " << message << '\n';
+  return kExitUsage;
+}
+
+const char* outcomeName(RunResult::Outcome o) {
+  switch (o) {
+    case RunResult::Outcome::Finished: return "finished";
+    case RunResult::Outcome::Failed: return "failed";
+    case RunResult::Outcome::TimedOut: return "timedOut";
+    case RunResult::Outcome::Stopped: return "stopped";
+  }
+  return "stopped";
+}
+
+bool hasUserCode(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.path().extension() == ".cpp") return true;
+  }
+  return false;
+}
+
+// Loads --plugin files, then the plugin of every group the top state reaches.
+bool loadPlugins(const RunOptions& options, const std::vector<const model::Group*>& groups,
+                 runtime::StateRegistry& registry) {
+  std::set<fs::path> loaded;
+  for (const std::string& p : options.plugins) {
+    std::string error;
+    if (!runtime::loadPlugin(p, registry, error)) {
+      std::cerr << "scc run: cannot load plugin '" << p << "': " << error << '\n';
+      return false;
+    }
+    loaded.insert(fs::weakly_canonical(p));
+  }
+  std::vector<fs::path> extra(options.pluginPaths.begin(), options.pluginPaths.end());
+  auto searchPath = runtime::pluginSearchPath(extra);
+  for (const model::Group* g : groups) {
+    auto found = runtime::findPlugin(g->name, g->dir, searchPath);
+    if (!found) {
+      if (hasUserCode(g->dir)) {
+        std::cerr << "scc run: warning: group '" << g->name << "' has C++ user code but no plugin "
+                  << runtime::pluginFileName(g->name) << " was found (searched --plugin-path, SCC_PLUGIN_PATH, "
+                  << "scc's plugins and " << g->dir.string() << "); its states run with empty phases\n";
+      }
+      continue;
+    }
+    std::error_code ec;
+    if (!loaded.insert(fs::weakly_canonical(*found, ec)).second) continue;
+    std::string error;
+    if (!runtime::loadPlugin(*found, registry, error)) {
+      std::cerr << "scc run: cannot load plugin '" << found->string() << "' of group '" << g->name << "': " << error
+                << '\n';
+      return false;
+    }
+  }
+  return true;
+}
+
+bool parseInputs(const RunOptions& options, const runtime::StateSpec& top,
+                 std::vector<std::pair<std::string, runtime::Value>>& out, std::string& error) {
+  for (const std::string& arg : options.inputs) {
+    std::size_t eq = arg.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      error = "--input '" + arg + "' is not NAME=JSON";
+      return false;
+    }
+    std::string name = arg.substr(0, eq);
+    std::uint32_t slot = top.inputs.find(name);
+    if (slot == runtime::kNone) {
+      std::vector<std::string> names;
+      for (const auto& p : top.inputs.params) names.push_back(p.name);
+      error = "state '" + top.name + "' has no input '" + name + "'" +
+              (names.empty() ? "; it has no inputs" : "; its inputs are " + quotedList(names));
+      return false;
+    }
+    const runtime::ParamSpec& p = top.inputs.params[slot];
+    auto value = io::parseAnyValue(arg.substr(eq + 1), p.type);
+    if (!value) {
+      error = "--input " + name + ": not a valid " + p.type.docName() + ": " + value.error().message;
+      return false;
+    }
+    out.emplace_back(name, std::move(*value));
+  }
+  return true;
+}
+
+void printResult(const RunResult& r, const std::string& top) {
+  if (r.outcome == RunResult::Outcome::Finished) {
+    std::cout << "end state: " << r.endState << '\n';
+    std::cout << "event: " << r.event << '\n';
+  } else {
+    std::cerr << "scc run: " << top << " " << outcomeName(r.outcome) << ": " << r.reason << '\n';
+  }
+  for (const auto& [name, value] : r.outputs) std::cout << "output " << name << " = " << io::encodePlainValue(value) << '\n';
+  std::cout << "duration: " << r.durationMs << " ms\n";
+}
+
+bool writeResult(const std::string& path, const RunResult& r, const std::string& top) {
+  nlohmann::json j;
+  j["state"] = top;
+  j["outcome"] = outcomeName(r.outcome);
+  j["endState"] = r.endState;
+  j["event"] = r.event;
+  if (!r.reason.empty()) j["reason"] = r.reason;
+  j["outputs"] = nlohmann::json::object();
+  for (const auto& [name, value] : r.outputs) j["outputs"][name] = nlohmann::json::parse(io::encodePlainValue(value));
+  j["durationMs"] = r.durationMs;
+  std::ofstream out(path);
+  out << j.dump(2) << '\n';
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
+int runRun(const RunOptions& options) {
+  // Ctrl-C and SIGTERM go to one thread that stops the chart cleanly (onBreak runs). Blocked
+  // here, before any thread exists, so that every later thread inherits the mask.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGUSR1);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  Session session(options.diagnostics);
+  std::error_code ec;
+  if (!fs::is_regular_file(options.groupFile, ec)) return usageError("'" + options.groupFile + "' is not a group file");
+  session.setUpPackagePath(options.paths, {fs::path(options.groupFile)});
+  session.workspace.load();
+  auto found = session.workspace.groupsUnder(options.groupFile);
+  if (found.empty()) return session.finish() == kExitOk ? usageError("no group in '" + options.groupFile + "'") : kExitDiagnostics;
+  const model::Group& group = *found.front();
+
+  check::ValidateOptions checkOptions;
+  checkOptions.profile = options.profile;
+  check::validate(session.workspace, {&group}, checkOptions);
+  if (session.finish() != kExitOk) return kExitDiagnostics;
+
+  runtime::StateRegistry registry;
+  if (!loadPlugins(options, resolve::dependencyClosure(session.workspace, {&group}), registry)) return kExitUsage;
+
+  runtime::BuildOptions build;
+  build.profile = options.profile.value_or("Root");
+  build.registry = &registry;
+  auto program = runtime::buildProgram(session.workspace, group, options.state, build);
+  if (!program) return usageError(program.error().message);
+
+  std::vector<std::pair<std::string, runtime::Value>> inputs;
+  std::string error;
+  if (!parseInputs(options, *(*program)->top(), inputs, error)) return usageError(error);
+
+  std::unique_ptr<runtime::Trace> trace;
+  if (options.trace) {
+    trace = std::make_unique<runtime::Trace>(*options.trace, **program);
+    if (!trace->ok()) return usageError("cannot write the trace to '" + *options.trace + "'");
+  }
+
+  runtime::Statechart chart(*program);
+  chart.setTrace(trace.get());
+  std::thread signalWatcher([&chart, signals] {
+    int sig = 0;
+    sigwait(&signals, &sig);
+    if (sig == SIGUSR1) return;  // our own wake-up at the end of the run
+    chart.stop(RunResult::Outcome::Stopped);
+  });
+  chart.start(inputs);
+  std::optional<std::chrono::milliseconds> timeout;
+  if (options.timeoutMs) timeout = std::chrono::milliseconds(*options.timeoutMs);
+  RunResult result = chart.wait(timeout);
+  pthread_kill(signalWatcher.native_handle(), SIGUSR1);
+  signalWatcher.join();
+
+  const std::string& top = (*program)->top()->name;
+  printResult(result, top);
+  if (options.result && !writeResult(*options.result, result, top)) {
+    std::cerr << "scc run: cannot write the result to '" << *options.result << "'\n";
+    return kExitInternal;
+  }
+  return result.ok() && result.event != "Failure" ? kExitOk : kExitRunFailed;
+}
+
+}  // namespace scc::cli
