@@ -29,6 +29,8 @@ include(SccWarnings)
 find_package(PkgConfig REQUIRED)
 find_package(LibXml2 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 
 # Where scc finds the packages it ships when it runs from the build tree; an installed scc uses
 # <prefix>/share/scc/packages instead (see scc/support/Paths.cpp).
@@ -37,6 +39,7 @@ set(SCC_SOURCE_PACKAGES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/packages")
 add_subdirectory(schemas)
 add_subdirectory(scc)
 add_subdirectory(runtime)
+add_subdirectory(examples)
 
 if(SCC_BUILD_TESTS)
   enable_testing()

@@ -1,8 +1,6 @@
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Threads REQUIRED)
 
 scc_library(scc_runtime
-  SOURCES Conversions.cpp Instance.cpp PluginLoader.cpp Program.cpp ProgramBuilder.cpp Statechart.cpp
+  SOURCES Condition.cpp Conversions.cpp Instance.cpp PluginLoader.cpp Program.cpp ProgramBuilder.cpp Statechart.cpp
           StatechartContext.cpp StateRegistry.cpp TimerService.cpp Trace.cpp Types.cpp UserState.cpp WorkerPool.cpp
   PUBLIC_DEPS scc_resolve Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

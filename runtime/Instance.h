@@ -34,8 +34,13 @@ struct ParamValues {
 struct Level {
   std::mutex queueMutex;  // leaf lock: guards `queue` only
   RingQueue<Event> queue;
+  std::atomic<std::uint32_t> queued{0};  // queue.size(), readable without the lock
   std::mutex processMutex;  // held while a thread processes or breaks this level
   std::atomic<std::thread::id> owner{};  // the thread holding processMutex
+  // Counters, written only by the thread holding processMutex (so no read-modify-write).
+  std::atomic<std::uint64_t> processed{0};
+  std::atomic<std::uint64_t> dropped{0};
+  void count(std::atomic<std::uint64_t>& c) { c.store(c.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed); }
 };
 
 class Instance {
@@ -59,11 +64,19 @@ public:
   std::unique_ptr<Level> level;  // states with substates
   std::mutex paramMutex;         // taken around parameter access when the state has a run()
   bool userEntered = false;      // onEnter was called this visit, so onExit/onBreak are due
+  std::mutex conditionMutex;                    // guards conditionHandles (run() may install)
   std::vector<std::uint64_t> conditionHandles;  // conditions installed for this visit
   std::chrono::steady_clock::time_point enteredAt;
 
   // The instance of substate `index`, created on first use.
   Instance& child(std::uint32_t index);
+  // Calls f on every child instance created so far (for counters; call when quiescent).
+  template <typename F>
+  void forEachChild(F&& f) const {
+    for (const auto& c : children_) {
+      if (c) f(*c);
+    }
+  }
   [[nodiscard]] Instance* activeChildInstance() const {
     return activeChild == kNone ? nullptr : children_[activeChild].get();
   }

@@ -8,7 +8,7 @@
 //   }
 #include "runtime/StateRegistry.h"
 
-#define SCC_PLUGIN_ABI_VERSION 1
+#define SCC_PLUGIN_ABI_VERSION 2  // bump when StateRegistry or StateClass change layout
 
 #define SCC_STATECHART_PLUGIN(registry)                                                        \
   extern "C" __attribute__((visibility("default"))) int scc_plugin_abi_version() {             \

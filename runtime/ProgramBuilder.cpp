@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "scc/io/ValueCodec.h"
+#include "scc/model/StateSignature.h"
 #include "scc/resolve/Resolver.h"
 #include "scc/support/Text.h"
 
@@ -106,6 +107,12 @@ private:
     for (const std::string& e : state.raisableEvents()) spec.events.push_back(program_->internEvent(e));
     if (options_.registry != nullptr) {
       if (const StateClass* cls = options_.registry->find(group.name, state.name)) {
+        if (!cls->signature.empty() && cls->signature != model::stateSignature(state)) {
+          throw BuildError{"the C++ class of state '" + group.name + "::" + state.name +
+                           "' was generated from another version of " + state.name +
+                           ".xml; run scc generate and rebuild the group's plugin (generated: " + cls->signature +
+                           "; XML now: " + model::stateSignature(state) + ")"};
+        }
         spec.factory = cls->factory;
         spec.hasRun = cls->overridesRun;
       }

@@ -12,6 +12,7 @@ namespace scc::runtime {
 struct StateClass {
   UserStateFactory factory = nullptr;
   bool overridesRun = false;
+  std::string signature;  // model::stateSignature of the XML the class was generated from ("": unchecked)
 };
 
 class StateRegistry {
@@ -19,7 +20,9 @@ public:
   template <typename T>
   void add(const std::string& group, const std::string& state) {
     static_assert(std::is_base_of_v<UserState, T>, "state classes derive from scc::runtime::UserState");
-    addClass(group, state, StateClass{&makeUserState<T>, kOverridesRun<T>});
+    std::string signature;
+    if constexpr (requires { T::kSignature; }) signature = std::string(T::kSignature);
+    addClass(group, state, StateClass{&makeUserState<T>, kOverridesRun<T>, std::move(signature)});
   }
   void addClass(const std::string& group, const std::string& state, StateClass cls);
   [[nodiscard]] const StateClass* find(const std::string& group, const std::string& state) const;

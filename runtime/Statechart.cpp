@@ -10,10 +10,13 @@
 
 namespace scc::runtime {
 
-DispatchState& dispatchState() {
-  thread_local DispatchState state;
-  return state;
-}
+namespace {
+// initial-exec: libscc_runtime is always loaded with the program (plugins depend on it), and
+// this keeps the thread-local access a single instruction on the dispatch path.
+thread_local DispatchState tDispatch __attribute__((tls_model("initial-exec")));
+}  // namespace
+
+DispatchState& dispatchState() { return tDispatch; }
 
 namespace {
 
@@ -162,11 +165,26 @@ void Statechart::post(Event e) {
   if (trace_ != nullptr) trace_->eventSent(e);
   Instance* parent = e.source->parent;
   Level& level = levelOf(*e.source);
+  DispatchState& ds = dispatchState();
+  // Fast path: nothing is queued before this event and the level is free; process it here,
+  // without a trip through the queue.
+  if (ds.depth == 0 && level.queued.load(std::memory_order_acquire) == 0 && level.processMutex.try_lock()) {
+    level.owner.store(std::this_thread::get_id(), std::memory_order_relaxed);
+    ++ds.depth;
+    dispatch(level, parent, e);
+    processQueue(level, parent);
+    --ds.depth;
+    level.owner.store(std::thread::id(), std::memory_order_relaxed);
+    level.processMutex.unlock();
+    if (level.queued.load(std::memory_order_acquire) != 0) drain(level, parent);
+    if (!ds.pending.empty()) drainPending();
+    return;
+  }
   {
     std::lock_guard lock(level.queueMutex);
     level.queue.push(std::move(e));
+    level.queued.store(static_cast<std::uint32_t>(level.queue.size()), std::memory_order_release);
   }
-  DispatchState& ds = dispatchState();
   ds.pending.push_back({this, &level, parent});
   if (ds.depth == 0) drainPending();
 }
@@ -180,59 +198,91 @@ void Statechart::drainPending() {
   }
 }
 
+void Statechart::dispatch(Level& level, Instance* parent, Event& e) {
+  if (parent != nullptr) {
+    process(level, *parent, e);
+  } else {
+    processTop(e);
+  }
+}
+
+void Statechart::processQueue(Level& level, Instance* parent) {
+  while (level.queued.load(std::memory_order_acquire) != 0) {
+    Event e;
+    {
+      std::lock_guard lock(level.queueMutex);
+      if (level.queue.empty()) break;
+      e = level.queue.pop();
+      level.queued.store(static_cast<std::uint32_t>(level.queue.size()), std::memory_order_release);
+    }
+    dispatch(level, parent, e);
+  }
+}
+
 void Statechart::drain(Level& level, Instance* parent) {
   while (true) {
     if (!level.processMutex.try_lock()) return;  // its holder re-checks the queue after unlocking
     level.owner.store(std::this_thread::get_id(), std::memory_order_relaxed);
     ++dispatchState().depth;
-    while (true) {
-      Event e;
-      {
-        std::lock_guard lock(level.queueMutex);
-        if (level.queue.empty()) break;
-        e = level.queue.pop();
-      }
-      if (parent != nullptr) {
-        process(parent, e);
-      } else {
-        processTop(e);
-      }
-    }
+    processQueue(level, parent);
     --dispatchState().depth;
     level.owner.store(std::thread::id(), std::memory_order_relaxed);
     level.processMutex.unlock();
-    std::lock_guard lock(level.queueMutex);
-    if (level.queue.empty()) return;  // else an event arrived while we were unlocking
+    if (level.queued.load(std::memory_order_acquire) == 0) return;  // else one arrived while we unlocked
   }
 }
 
-void Statechart::drop(const Event& e, const char* why) {
-  dropped_.fetch_add(1, std::memory_order_relaxed);
+void Statechart::drop(Level& level, const Event& e, const char* why) {
+  level.count(level.dropped);
   if (trace_ != nullptr) trace_->eventDropped(e, why);
+}
+
+namespace {
+void sumCounters(const Instance& i, std::uint64_t& processed, std::uint64_t& dropped) {
+  if (i.level) {
+    processed += i.level->processed.load(std::memory_order_relaxed);
+    dropped += i.level->dropped.load(std::memory_order_relaxed);
+  }
+  i.forEachChild([&](const Instance& c) { sumCounters(c, processed, dropped); });
+}
+}  // namespace
+
+std::uint64_t Statechart::eventsProcessed() const {
+  std::uint64_t processed = top_.processed.load(std::memory_order_relaxed);
+  std::uint64_t dropped = 0;
+  sumCounters(*root_, processed, dropped);
+  return processed;
+}
+
+std::uint64_t Statechart::eventsDropped() const {
+  std::uint64_t processed = 0;
+  std::uint64_t dropped = top_.dropped.load(std::memory_order_relaxed);
+  sumCounters(*root_, processed, dropped);
+  return dropped;
 }
 
 // --- processing -----------------------------------------------------------------------------------
 
-void Statechart::process(Instance* parent, Event& e) {
+void Statechart::process(Level& level, Instance& parent, Event& e) {
   Instance& source = *e.source;
-  if (!parent->active.load(std::memory_order_acquire) || parent->activeChild != source.indexInParent ||
+  if (!parent.active.load(std::memory_order_acquire) || parent.activeChild != source.indexInParent ||
       !source.isVisit(e.generation)) {
-    drop(e, "the state it is for was left");
+    drop(level, e, "the state it is for was left");
     return;
   }
-  processed_.fetch_add(1, std::memory_order_relaxed);
-  if (trace_ != nullptr) trace_->eventProcessed(e, parent->path);
-  const SubstateSpec& sub = parent->spec.substates[source.indexInParent];
+  level.count(level.processed);
+  if (trace_ != nullptr) trace_->eventProcessed(e, parent.path);
+  const SubstateSpec& sub = parent.spec.substates[source.indexInParent];
   std::uint32_t t = sub.transitionFor(e.id);
   if (t == kNone) {
     if (e.id == kFailure) {
-      unhandledFailure(*parent, source, e);
+      unhandledFailure(parent, source, e);
     } else {
-      drop(e, "no transition for this event");
+      drop(level, e, "no transition for this event");
     }
     return;
   }
-  takeTransition(*parent, source, parent->spec.transitions[t], e);
+  takeTransition(parent, source, parent.spec.transitions[t], e);
 }
 
 void Statechart::processTop(Event& e) {
@@ -240,11 +290,11 @@ void Statechart::processTop(Event& e) {
   {
     std::lock_guard guard(resultMutex_);
     if (result_ || !r.isVisit(e.generation)) {
-      drop(e, "the run is over");
+      drop(top_, e, "the run is over");
       return;
     }
   }
-  processed_.fetch_add(1, std::memory_order_relaxed);
+  top_.count(top_.processed);
   if (trace_ != nullptr) trace_->eventProcessed(e, "");
   leave(r, false);
   RunResult result;
@@ -287,11 +337,11 @@ void Statechart::takeTransition(Instance& parent, Instance& source, const Transi
   {
     ParamGuard parentGuard(parent);
     ParamGuard sourceGuard(source);  // a stale run() of the source may still write
-    copy(t.toLocal, parent, &source, &e, parent.locals, parent.spec.locals, error);
-    copy(t.toOutput, parent, &source, &e, parent.outputs, parent.spec.outputs, error);
+    copy(t.toLocal, parent, &source, &e, parent.locals, error);
+    copy(t.toOutput, parent, &source, &e, parent.outputs, error);
     if (next != nullptr) {
-      next->nextInputs.reset();
-      copy(t.intoTarget, parent, &source, &e, next->nextInputs, next->spec.inputs, error);
+      // nextInputs is all unset here: enter() swaps it with inputs, which leaving resets.
+      copy(t.intoTarget, parent, &source, &e, next->nextInputs, error);
     }
   }
   if (trace_ != nullptr) trace_->transition(parent, parent.spec.substates[t.from].name, target.name, e);
@@ -317,10 +367,11 @@ void Statechart::takeTransition(Instance& parent, Instance& source, const Transi
 
 // --- entering and leaving -------------------------------------------------------------------------
 
-void Statechart::enter(Instance& i, std::string copyError) {
-  std::uint64_t g = nextGeneration_.fetch_add(1, std::memory_order_relaxed) + 1;
+void Statechart::enter(Instance& i, const std::string& copyError) {
+  // Only the thread that holds the parent's level enters a state: a plain increment will do.
+  std::uint64_t g = i.generation.load(std::memory_order_relaxed) + 1;
   const StateSpec& spec = i.spec;
-  std::string error = std::move(copyError);
+  std::string error = copyError;
   {
     ParamGuard guard(i);
     std::swap(i.inputs, i.nextInputs);
@@ -334,7 +385,7 @@ void Statechart::enter(Instance& i, std::string copyError) {
           error = "state '" + i.path + "': required input '" + p.name + "' (" + p.type.docName() +
                   ") has no value: it is not mapped and has no default for profile '" + program_->profile() + "'";
         }
-      } else if (v.type() != p.type) {
+      } else if (v.kind() != p.type.kind || (p.type.isContainer() && v.type() != p.type)) {
         error = typeMismatch(i.path, p, v);
       }
     }
@@ -347,7 +398,7 @@ void Statechart::enter(Instance& i, std::string copyError) {
   }
   i.activeChild = kNone;
   i.userEntered = false;
-  i.enteredAt = std::chrono::steady_clock::now();
+  if (trace_ != nullptr) i.enteredAt = std::chrono::steady_clock::now();  // for state durations
   i.generation.store(g, std::memory_order_release);
   i.active.store(true, std::memory_order_release);
   if (trace_ != nullptr) trace_->stateEntered(i);
@@ -383,32 +434,47 @@ void Statechart::enter(Instance& i, std::string copyError) {
       post(std::move(e));
     });
   }
-  if (!spec.conditions.empty()) {
-    for (const ConditionSpec& c : spec.conditions) {
-      std::string why;
-      if (conditions_ == nullptr) {
-        fail(i, g, "state '" + i.path + "' installs the condition '" + c.expression +
-                       "', but no observers run (start scc run with a scenario or the robot components)");
-        return;
-      }
-      EventId event = c.event;
-      std::uint64_t handle = conditions_->install(c, i.user.get(), [this, &i, g, event] {
-        if (!i.isVisit(g)) return;
-        Event e;
-        e.id = event;
-        e.source = &i;
-        e.generation = g;
-        post(std::move(e));
-      }, why);
-      if (handle == 0) {
-        fail(i, g, "state '" + i.path + "': condition '" + c.expression + "': " + why);
-        return;
-      }
-      i.conditionHandles.push_back(handle);
+  for (const ConditionSpec& c : spec.conditions) {
+    std::string why = addCondition(i, g, c);
+    if (!why.empty()) {
+      fail(i, g, std::move(why));
+      return;
     }
   }
   if (spec.hasSubstates()) enterChildren(i);
   if (spec.hasRun && i.user && i.isVisit(g)) startRun(i, g);
+}
+
+std::string Statechart::addCondition(Instance& i, std::uint64_t g, const ConditionSpec& c) {
+  if (conditions_ == nullptr) {
+    return "state '" + i.path + "' installs the condition '" + c.expression +
+           "', but no observers run (scc run starts them for a scenario or the robot components)";
+  }
+  EventId event = c.event;
+  std::string why;
+  std::uint64_t handle = conditions_->install(c, i.user.get(), [this, &i, g, event] {
+    if (!i.isVisit(g)) return;
+    Event e;
+    e.id = event;
+    e.source = &i;
+    e.generation = g;
+    post(std::move(e));
+  }, why);
+  if (handle == 0) return "state '" + i.path + "': condition '" + c.expression + "': " + why;
+  std::lock_guard lock(i.conditionMutex);
+  if (!i.isVisit(g)) {
+    conditions_->remove(handle);  // installed from a run() whose visit just ended
+    return {};
+  }
+  i.conditionHandles.push_back(handle);
+  return {};
+}
+
+void Statechart::installCondition(Instance& i, std::uint64_t g, EventId event, const std::string& expression) {
+  auto term = model::parseConditionTerm(expression);
+  if (!term) throw std::invalid_argument("condition '" + expression + "' does not parse: " + term.error().message);
+  std::string why = addCondition(i, g, ConditionSpec{event, expression, std::move(*term)});
+  if (!why.empty()) throw std::runtime_error(why);
 }
 
 void Statechart::enterChildren(Instance& i) {
@@ -418,11 +484,10 @@ void Statechart::enterChildren(Instance& i) {
     LevelLock lock(level);
     if (spec.start == kNone) return;
     Instance& first = i.child(spec.start);
-    first.nextInputs.reset();
     std::string error;
     {
       ParamGuard guard(i);
-      copy(spec.startCopies, i, nullptr, nullptr, first.nextInputs, first.spec.inputs, error);
+      copy(spec.startCopies, i, nullptr, nullptr, first.nextInputs, error);
     }
     const SubstateSpec& sub = spec.substates[spec.start];
     if (sub.kind == SubstateKind::End) {
@@ -471,8 +536,11 @@ void Statechart::leave(Instance& i, bool broken) {
     }
   }
   i.active.store(false, std::memory_order_release);  // run() sees isRunningTaskStopped()
-  for (std::uint64_t handle : i.conditionHandles) conditions_->remove(handle);
-  i.conditionHandles.clear();
+  {
+    std::lock_guard lock(i.conditionMutex);
+    for (std::uint64_t handle : i.conditionHandles) conditions_->remove(handle);
+    i.conditionHandles.clear();
+  }
   if (i.user && i.userEntered) {
     i.userEntered = false;
     try {
@@ -509,7 +577,7 @@ void Statechart::fail(Instance& i, std::uint64_t g, std::string reason) {
 // --- parameter copies --------------------------------------------------------------------------
 
 bool Statechart::copy(const std::vector<Copy>& copies, Instance& parent, Instance* source, const Event* e,
-                      ParamValues& target, const ParamTable& targetTable, std::string& error) {
+                      ParamValues& target, std::string& error) {
   for (const Copy& c : copies) {
     const Value* from = nullptr;
     std::optional<Value> owned;
@@ -547,11 +615,7 @@ bool Statechart::copy(const std::vector<Copy>& copies, Instance& parent, Instanc
       if (!owned) continue;
       from = &*owned;
     }
-    if (from->type() != targetTable.params[c.to].type && error.empty()) {
-      error = "mapping into '" + targetTable.params[c.to].name + "' (" + targetTable.params[c.to].type.docName() +
-              ") got a " + from->type().docName();
-      continue;
-    }
+    // Types are checked where the value arrives: entering the target checks its inputs.
     target.values[c.to] = *from;
   }
   return error.empty();

@@ -78,6 +78,8 @@ public:
 
   // Posts an event; thread-safe. Processes it on the calling thread when its level is free.
   void post(Event event);
+  // Installs a condition from user code (installConditionFor<E>); throws if it cannot.
+  void installCondition(Instance& i, std::uint64_t generation, EventId event, const std::string& expression);
 
   [[nodiscard]] const Program& program() const { return *program_; }
   [[nodiscard]] Instance& root() { return *root_; }
@@ -87,27 +89,32 @@ public:
   [[nodiscard]] Trace* trace() const { return trace_; }
 
   // Counters, for tests and benchmarks.
-  [[nodiscard]] std::uint64_t eventsProcessed() const { return processed_.load(); }
-  [[nodiscard]] std::uint64_t eventsDropped() const { return dropped_.load(); }
+  // Counters, for tests and benchmarks; exact when no event is being processed.
+  [[nodiscard]] std::uint64_t eventsProcessed() const;
+  [[nodiscard]] std::uint64_t eventsDropped() const;
 
 private:
   friend class UserState;
   Level& levelOf(const Instance& source);
   void drainPending();
   void drain(Level& level, Instance* parent);
-  void process(Instance* parent, Event& e);
+  void processQueue(Level& level, Instance* parent);
+  void dispatch(Level& level, Instance* parent, Event& e);
+  void process(Level& level, Instance& parent, Event& e);
   void processTop(Event& e);
   void takeTransition(Instance& parent, Instance& source, const TransitionSpec& t, const Event& e);
   void unhandledFailure(Instance& parent, Instance& source, const Event& e);
-  void enter(Instance& i, std::string copyError = {});
+  void enter(Instance& i, const std::string& copyError = {});
   void enterChildren(Instance& i);
   void leave(Instance& i, bool broken);
   void resetParameters(Instance& i);
   void fail(Instance& i, std::uint64_t generation, std::string reason);
   bool copy(const std::vector<Copy>& copies, Instance& parent, Instance* source, const Event* e,
-            ParamValues& target, const ParamTable& targetTable, std::string& error);
+            ParamValues& target, std::string& error);
   void startRun(Instance& i, std::uint64_t generation);
-  void drop(const Event& e, const char* why);
+  // Installs a condition for a visit of `i`; returns why it could not be installed ("" if it was).
+  std::string addCondition(Instance& i, std::uint64_t generation, const ConditionSpec& spec);
+  void drop(Level& level, const Event& e, const char* why);
 
   std::shared_ptr<const Program> program_;
   const ComponentDirectory* components_;
@@ -118,9 +125,6 @@ private:
   Trace* trace_ = nullptr;
   const DatafieldSource* datafields_ = nullptr;
   ConditionService* conditions_ = nullptr;
-  std::atomic<std::uint64_t> nextGeneration_{0};
-  std::atomic<std::uint64_t> processed_{0};
-  std::atomic<std::uint64_t> dropped_{0};
 
   mutable std::mutex resultMutex_;
   std::condition_variable resultChanged_;

@@ -146,6 +146,18 @@ void UserState::setTimeoutEvent(int ms, std::string_view event) {
   });
 }
 
+UserState::EventBuilder UserState::makeEvent(std::string_view event) const {
+  EventBuilder b;
+  b.id = eventId(event);
+  return b;
+}
+
+void UserState::sendEvent(EventBuilder event) { sendEventId(event.id, std::move(event.params)); }
+
+void UserState::installCondition(std::string_view event, const Term& condition) {
+  chart_->installCondition(*instance_, currentVisit(), eventId(event), condition.expression());
+}
+
 StatechartContext& UserState::getContext() const { return chart_->context(*instance_->spec.group); }
 
 }  // namespace scc::runtime

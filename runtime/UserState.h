@@ -13,6 +13,7 @@
 #include <string>
 #include <string_view>
 
+#include "runtime/Condition.h"
 #include "runtime/Event.h"
 #include "runtime/Program.h"
 #include "runtime/Types.h"
@@ -79,6 +80,26 @@ public:
   // Sends `event` after `ms` milliseconds unless the state has been left by then.
   void setTimeoutEvent(int ms, std::string_view event);
 
+  // --- conditions on observer datafields (removed when the state is left)
+  void installCondition(std::string_view event, const Term& condition);
+
+  // --- events with parameters: makeEvent("Success").set("x", 1.0F) then sendEvent(builder)
+  class EventBuilder {
+  public:
+    EventBuilder& set(std::string name, Value value) {
+      params.emplace_back(std::move(name), std::move(value));
+      return *this;
+    }
+    template <typename T>
+    EventBuilder& set(std::string name, const T& value) {
+      return set(std::move(name), toValue(value));
+    }
+    EventId id = 0;
+    EventParameters params;
+  };
+  [[nodiscard]] EventBuilder makeEvent(std::string_view event) const;
+  void sendEvent(EventBuilder event);
+
   // --- the group's context: configuration properties and components
   [[nodiscard]] StatechartContext& getContext() const;
 
@@ -117,8 +138,17 @@ std::unique_ptr<UserState> makeUserState() {
   return std::make_unique<T>();
 }
 // True if T (or a class between T and UserState) declares run(): only those states get a
-// worker-thread task; the others cost no thread hand-off.
+// worker-thread task; the others cost no thread hand-off. A run() declared private or
+// protected cannot be named here, and is an override too.
 template <typename T>
-inline constexpr bool kOverridesRun = !std::is_same_v<decltype(&T::run), void (UserState::*)()>;
+consteval bool overridesRun() {
+  if constexpr (requires { &T::run; }) {
+    return !std::is_same_v<decltype(&T::run), void (UserState::*)()>;
+  } else {
+    return true;
+  }
+}
+template <typename T>
+inline constexpr bool kOverridesRun = overridesRun<T>();
 
 }  // namespace scc::runtime

@@ -10,3 +10,4 @@ endif()
 
 add_subdirectory(unit)
 add_subdirectory(cli)
+add_subdirectory(runtime)

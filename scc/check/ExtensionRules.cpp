@@ -1,5 +1,6 @@
 // scc's ext elements: Conditions and Timeout (SCC150[3-57]).
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 
 #include "scc/check/CheckContext.h"
@@ -22,6 +23,20 @@ void reportUndeclared(CheckContext& ctx, const model::State& state, SourceLoc at
       .note(state.loc, "declare it in <Events> so that the parent can connect it");
 }
 
+// Where `$name` is written in the literal (the parser keeps only the literal's offset), so the
+// caret points at the parameter rather than at the observer name before it.
+std::size_t argumentOffset(const model::Condition& c, const model::Literal& lit, const model::LiteralArgument& arg) {
+  std::string_view text = c.expression;
+  std::string needle = "$" + arg.text;
+  for (std::size_t at = text.find(needle, lit.offset); at != std::string_view::npos; at = text.find(needle, at + 1)) {
+    std::size_t after = at + needle.size();
+    bool wholeName = after == text.size() || !(std::isalnum(static_cast<unsigned char>(text[after])) != 0 ||
+                                               text[after] == '_' || text[after] == '-' || text[after] == ':');
+    if (wholeName) return at;
+  }
+  return lit.offset;
+}
+
 }  // namespace
 
 void checkExtensions(CheckContext& ctx, const StateUnderCheck& s) {
@@ -40,7 +55,7 @@ void checkExtensions(CheckContext& ctx, const StateUnderCheck& s) {
         bool known = state.findParameter(model::ParameterKind::Input, arg.text) != nullptr ||
                      state.findParameter(model::ParameterKind::Local, arg.text) != nullptr;
         if (!known) {
-          ctx.report(Rule::ConditionParameterUnknown, ctx.attrOffset(c.loc, "expression", lit.offset),
+          ctx.report(Rule::ConditionParameterUnknown, ctx.attrOffset(c.loc, "expression", argumentOffset(c, lit, arg)),
                      "condition refers to '$" + arg.text + "', which is no input or local parameter of '" +
                          state.name + "'");
         }

@@ -7,6 +7,7 @@
 
 #include "scc/check/CheckContext.h"
 #include "scc/resolve/ProxyCatalog.h"
+#include "scc/support/Files.h"
 #include "scc/support/Text.h"
 
 namespace scc::check {
@@ -14,11 +15,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> xmlFilesIn(const fs::path& dir) {
+// The .xml files beside the group file that it does not list: the only sensible suggestions for
+// a listed file that is missing (a listed file that exists is not what the author meant).
+std::vector<std::string> unlistedXmlFilesIn(const model::Group& group) {
   std::vector<std::string> out;
   std::error_code ec;
-  for (const auto& item : fs::directory_iterator(dir, ec)) {
-    if (item.path().extension() == ".xml") out.push_back(item.path().filename().string());
+  for (const auto& item : fs::directory_iterator(group.dir, ec)) {
+    std::string filename = item.path().filename().string();
+    bool listed = std::any_of(group.states.begin(), group.states.end(),
+                              [&](const model::StateEntry& e) { return e.filename == filename; });
+    if (item.path().extension() == ".xml" && !listed) out.push_back(filename);
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -35,24 +41,33 @@ void checkGroupFiles(CheckContext& ctx, const model::Group& group) {
   std::map<std::string, const model::StateEntry*> byFile;
   std::map<std::string, const model::StateEntry*> byStateName;
   std::vector<std::string> present;
+  std::set<std::string> suggested;
   bool listedPresent = false;
   for (const model::StateEntry& e : group.states) {
     SourceLoc at = ctx.attr(e.loc, "filename");
-    if (auto [it, inserted] = byFile.emplace(e.filename, &e); !inserted) {
+    // Compared as the workspace reads them: "./A.xml" is "A.xml".
+    std::string normal = fs::path(e.filename).lexically_normal().string();
+    if (auto [it, inserted] = byFile.emplace(normal, &e); !inserted) {
       ctx.report(Rule::GroupStateListedTwice, at, "group '" + group.name + "' lists '" + e.filename + "' twice")
           .note(ctx.attr(it->second->loc, "filename"), "first listed here");
       continue;
     }
-    std::error_code ec;
-    if (!fs::exists(group.dir / e.filename, ec)) {
+    // Reported when the workspace refused to read it (SCC1009).
+    if (!staysInside(e.filename)) continue;
+    // Only a file that is not there is missing; one that cannot be read (a symlink loop) was
+    // reported with the reason when it was read.
+    if (isMissing(group.dir / e.filename)) {
       if (!listedPresent) {
-        present = xmlFilesIn(group.dir);
+        present = unlistedXmlFilesIn(group);
         listedPresent = true;
       }
+      std::string suggestion = closestMatch(e.filename, present);
       ctx.report(Rule::GroupFileMissing, at,
                  "group '" + group.name + "' lists state file '" + e.filename + "', which does not exist" +
-                     didYouMean(e.filename, present))
+                     (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)"))
           .note("looked for " + (group.dir / e.filename).string());
+      // The file it names instead is no orphan: it is the one the listing meant.
+      if (!suggestion.empty()) suggested.insert(suggestion);
       continue;
     }
     if (!e.state) continue;
@@ -62,8 +77,9 @@ void checkGroupFiles(CheckContext& ctx, const model::Group& group) {
                  "state file '" + e.filename + "' holds state '" + e.state->name +
                      "'; the state's name must be the file name without '.xml' ('" + expected + "')")
           .note(at, "listed by group '" + group.name + "' here");
-    }
-    if (auto [it, inserted] = byStateName.emplace(e.state->name, &e); !inserted) {
+      // Its name is wrong already: a clash with the state that really has that name would
+      // only repeat the same mistake.
+    } else if (auto [it, inserted] = byStateName.emplace(e.state->name, &e); !inserted) {
       ctx.report(Rule::GroupStateListedTwice, ctx.attr(e.state->loc, "name"),
                  "group '" + group.name + "' has two states named '" + e.state->name + "'")
           .note(ctx.attr(it->second->state->loc, "name"), "the other one is here");
@@ -76,6 +92,7 @@ void checkGroupFiles(CheckContext& ctx, const model::Group& group) {
   for (const resolve::OrphanFile& o : ctx.ws.orphans()) {
     if (o.group != &group) continue;
     std::string filename = fs::path(ctx.sources.path(o.file)).filename().string();
+    if (suggested.contains(filename)) continue;
     ctx.report(Rule::OrphanStateFile, SourceLoc{o.file, 0, 0, 0},
                "state file '" + filename + "' is not listed by group '" + group.name + "'")
         .note(group.loc, "add <State filename=\"" + filename + "\"/> to the group, or delete the file");

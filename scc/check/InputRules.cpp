@@ -37,9 +37,12 @@ std::vector<std::string> profilesWithoutDefault(const CheckContext& ctx, const m
 std::string profileList(const std::vector<std::string>& profiles) {
   constexpr std::size_t kShown = 4;
   std::vector<std::string> shown(profiles.begin(), profiles.begin() + static_cast<std::ptrdiff_t>(std::min(kShown, profiles.size())));
-  std::string s = (profiles.size() == 1 ? "profile " : "profiles ") + quotedList(shown);
-  if (profiles.size() > kShown) s += " and " + std::to_string(profiles.size() - kShown) + " more";
-  return s;
+  std::string s = profiles.size() == 1 ? "profile " : "profiles ";
+  if (profiles.size() <= kShown) return s + quotedList(shown);
+  // "'A', 'B', 'C', 'D' and 2 more": one "and" only.
+  for (const std::string& p : shown) s += "'" + p + "', ";
+  s.resize(s.size() - 2);
+  return s + " and " + std::to_string(profiles.size() - kShown) + " more";
 }
 
 }  // namespace
@@ -56,13 +59,16 @@ void checkRequiredInputs(CheckContext& ctx, const StateUnderCheck& s) {
     }
     if (sub.kind == model::SubstateKind::DynamicRemote) {
       for (const WayIn& way : ways) {
+        // One diagnostic per way in: both inputs are usually missing together.
+        std::vector<std::string> missing;
         for (std::string_view input : {"proxyName", "stateName"}) {
-          if (maps(*way.mappings, input)) continue;
-          ctx.report(Rule::DynamicRemoteInputs, way.loc,
-                     "DynamicRemoteState '" + sub.name + "' is entered by " + way.label + " without a mapping for '" +
-                         std::string(input) + "'")
-              .note("a DynamicRemoteState needs the string inputs 'proxyName' and 'stateName' to choose its state");
+          if (!maps(*way.mappings, input)) missing.emplace_back(input);
         }
+        if (missing.empty()) continue;
+        ctx.report(Rule::DynamicRemoteInputs, way.loc,
+                   "DynamicRemoteState '" + sub.name + "' is entered by " + way.label + " without " +
+                       (missing.size() == 1 ? "a mapping for " : "mappings for ") + quotedList(missing))
+            .note("a DynamicRemoteState needs the string inputs 'proxyName' and 'stateName' to choose its state");
       }
       continue;
     }

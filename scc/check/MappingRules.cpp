@@ -1,6 +1,6 @@
 // Parameter mappings of start states and transitions (SCC130[1-4], SCC1308, SCC131[0134]).
 #include <algorithm>
-#include <set>
+#include <map>
 
 #include "scc/check/CheckContext.h"
 #include "scc/io/ValueCodec.h"
@@ -54,11 +54,12 @@ public:
   MappingChecker(CheckContext& ctx, const StateUnderCheck& s) : ctx_(ctx), s_(s) {}
 
   void checkList(const model::ParameterMappingList& mappings, const MappingScope& scope) {
-    std::set<std::string_view> targets;
+    std::map<std::string_view, const model::ParameterMapping*> targets;
     for (const model::ParameterMapping& m : mappings) {
-      if (!targets.insert(m.to).second) {
+      if (auto [it, inserted] = targets.emplace(m.to, &m); !inserted) {
         ctx_.report(Rule::MappingTargetDuplicate, ctx_.attr(m.loc, "to"),
-                    "'" + m.to + "' is set twice in " + std::string(listName(scope.list)) + "; the last one wins");
+                    "'" + m.to + "' is set twice in " + std::string(listName(scope.list)) + "; the last one wins")
+            .note(ctx_.attr(it->second->loc, "to"), "first set here");
       }
       checkOne(m, scope);
     }
@@ -134,8 +135,7 @@ private:
     if (scope.target == nullptr) return nullptr;
     if (scope.target->isEnd()) {
       ctx_.report(Rule::MappingTargetUnknown, ctx_.attr(m.loc, "to"),
-                  "'" + scope.target->name + "' is an end state and has no inputs; to set '" + m.to +
-                      "' of the parent, map it in ParameterMappingsToParentsOutput");
+                  "'" + scope.target->name + "' is an end state and has no inputs" + endStateAdvice(m, scope));
       return nullptr;
     }
     const model::State* target = ctx_.targetState(s_.group, *scope.target);
@@ -147,11 +147,27 @@ private:
     return p;
   }
 
+  // What a mapping into an end state was probably meant to do: set a parameter of the parent,
+  // which only a transition's ToParents lists can (a StartState has none).
+  std::string endStateAdvice(const model::ParameterMapping& m, const MappingScope& scope) const {
+    const model::State& parent = s_.state;
+    if (scope.list == ListKind::Into && parent.findParameter(model::ParameterKind::Output, m.to) != nullptr) {
+      return "; to set output '" + m.to + "' of '" + parent.name + "', map it in ParameterMappingsToParentsOutput";
+    }
+    if (scope.list == ListKind::Into && parent.findParameter(model::ParameterKind::Local, m.to) != nullptr) {
+      return "; to set local parameter '" + m.to + "' of '" + parent.name +
+             "', map it in ParameterMappingsToParentsLocal";
+    }
+    return "; remove the mapping to '" + m.to + "'";
+  }
+
   void checkOne(const model::ParameterMapping& m, const MappingScope& scope) {
     model::SourceType st = m.sourceType();
     if (st == model::SourceType::Unknown) {
+      static const std::vector<std::string> kSourceTypes = {"Parent", "Output", "Event", "Value", "DataField"};
       ctx_.report(Rule::MappingSourceTypeInvalid, ctx_.attr(m.loc, "sourceType"),
-                  "sourceType '" + m.sourceTypeText + "' is unknown; it is one of Parent, Output, Event, Value, DataField");
+                  "sourceType '" + m.sourceTypeText + "' is unknown" + didYouMean(m.sourceTypeText, kSourceTypes) +
+                      "; it is one of Parent, Output, Event, Value, DataField");
       return;
     }
     if (!allowed(scope.list, st)) {
@@ -208,7 +224,7 @@ private:
           d.note("add convert=\"" + std::string(c.name) + "\" to convert " + std::string(c.summary));
         }
       }
-      d.note(to->loc, "'" + m.to + "' is declared here");
+      d.note(ctx_.attr(to->loc, "name"), "'" + m.to + "' is declared here");
     }
   }
 

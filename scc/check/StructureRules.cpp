@@ -11,7 +11,16 @@ namespace scc::check {
 
 void checkReachability(CheckContext& ctx, const StateUnderCheck& s) {
   const model::State& state = s.state;
-  if (!state.startState || state.findSubstate(state.startState->substateName) == nullptr) return;
+  if (!state.startState) return;
+  const model::Substate* start = state.findSubstate(state.startState->substateName);
+  // A start state that is an end state (SCC1112) leaves every other substate unreached; saying
+  // so for each of them would bury the one mistake.
+  if (start == nullptr || start->isEnd()) return;
+  // A transition into or out of a name that is no substate, or one without a target, was
+  // reported (SCC1201, SCC1204); what it cuts off is only unreachable because of it.
+  for (const model::Transition& t : state.transitions) {
+    if (t.to.empty() || state.findSubstate(t.to) == nullptr || state.findSubstate(t.from) == nullptr) return;
+  }
   std::set<std::string_view> reached{state.startState->substateName};
   std::deque<std::string_view> queue{state.startState->substateName};
   while (!queue.empty()) {
@@ -43,10 +52,12 @@ void checkRecursion(CheckContext& ctx, const std::vector<const model::Group*>& g
   };
   std::map<const model::State*, std::vector<Edge>> edges;
   std::map<const model::State*, const model::Group*> owner;
+  std::vector<const model::State*> order;  // groups and files as listed: the search starts there
   for (const model::Group* g : groups) {
     for (const model::StateEntry& e : g->states) {
       if (!e.state) continue;
       owner[e.state.get()] = g;
+      order.push_back(e.state.get());
       auto& out = edges[e.state.get()];
       for (const model::Substate& sub : e.state->substates) {
         if (const model::State* t = ctx.targetState(*g, sub)) out.push_back({t, &sub, g});
@@ -85,7 +96,9 @@ void checkRecursion(CheckContext& ctx, const std::vector<const model::Group*>& g
     }
     color[st] = Color::Black;
   };
-  for (const auto& [st, out] : edges) {
+  // Not in the order of `edges` (pointer values): which edge of a cycle is reported must not
+  // depend on where the states happen to be allocated.
+  for (const model::State* st : order) {
     if (color[st] == Color::White) visit(st);
   }
 }

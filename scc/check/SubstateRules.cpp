@@ -42,11 +42,15 @@ void reportUnresolved(CheckContext& ctx, const StateUnderCheck& s, const model::
       }
       return;
     }
-    case ResolveStatus::ProxyMalformed:
+    case ResolveStatus::ProxyMalformed: {
+      // Writing the group's name instead of its offerer's is the usual slip: name the fix.
+      const model::Group* named = ctx.ws.findGroup(sub.proxyName);
       ctx.report(Rule::ProxyNameMalformed, ctx.attr(sub.loc, "proxyName"),
                  "proxyName '" + sub.proxyName + "' of RemoteState '" + sub.name +
-                     "' does not name a group's offerer; it must be '<Group>RemoteStateOfferer'");
+                     "' does not name a group's offerer; it must be '<Group>RemoteStateOfferer'" +
+                     (named != nullptr ? " (did you mean '" + named->offererName() + "'?)" : ""));
       return;
+    }
     case ResolveStatus::GroupNotFound: {
       if (!unresolvedGroupsReported.insert(r.groupName).second) return;
       auto& d = ctx.report(Rule::RemoteGroupUnresolved, ctx.attr(sub.loc, "proxyName"),

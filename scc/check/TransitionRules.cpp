@@ -14,13 +14,18 @@ void checkTransitions(CheckContext& ctx, const StateUnderCheck& s) {
   for (const model::Substate& sub : state.substates) substateNames.push_back(sub.name);
 
   std::map<std::pair<std::string_view, std::string_view>, const model::Transition*> seen;
+  // (substate, event) pairs that a misspelt transition most likely meant to connect: the
+  // transition was reported with a suggestion, so the event is not reported as detached too.
+  std::set<std::pair<std::string, std::string>> meant;
   for (const model::Transition& t : state.transitions) {
     std::string label = "transition from '" + t.from + "' on '" + t.eventName + "'";
     const model::Substate* from = state.findSubstate(t.from);
     if (from == nullptr) {
+      std::string suggestion = closestMatch(t.from, substateNames);
       ctx.report(Rule::TransitionUnknownSubstate, ctx.attr(t.loc, "from"),
                  label + ": '" + t.from + "' is no substate of '" + state.name + "'" + didYouMean(t.from, substateNames))
           .note("transitions connect only sibling substates of one state");
+      if (!suggestion.empty()) meant.emplace(suggestion, t.eventName);
     }
     if (t.to.empty()) {
       ctx.report(Rule::TransitionDetached, t.loc, label + " has no target (a detached transition); give it a 'to'");
@@ -50,6 +55,9 @@ void checkTransitions(CheckContext& ctx, const StateUnderCheck& s) {
                  "substate '" + t.from + "' (state '" + source->name + "') cannot raise event '" + t.eventName +
                      "'" + didYouMean(t.eventName, events))
           .note("it raises " + quotedList(events));
+      if (std::string suggestion = closestMatch(t.eventName, events); !suggestion.empty()) {
+        meant.emplace(t.from, suggestion);
+      }
     }
   }
 
@@ -61,6 +69,7 @@ void checkTransitions(CheckContext& ctx, const StateUnderCheck& s) {
     for (const std::string& event : target->raisableEvents()) {
       if (event == model::kFailureEvent) continue;
       if (seen.contains({std::string_view(sub.name), std::string_view(event)})) continue;
+      if (meant.contains({sub.name, event})) continue;
       ctx.report(Rule::TransitionDetached, ctx.attr(sub.loc, "name"),
                  "event '" + event + "' of substate '" + sub.name + "' has no transition (a detached transition)")
           .note("connect it to another substate, to an end state or back to '" + sub.name + "'");

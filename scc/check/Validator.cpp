@@ -1,5 +1,7 @@
 #include "scc/check/Validator.h"
 
+#include <algorithm>
+
 #include "scc/check/CheckContext.h"
 #include "scc/support/Text.h"
 
@@ -17,13 +19,18 @@ CheckContext::CheckContext(const resolve::Workspace& w, const ValidateOptions& o
 SourceLoc CheckContext::attrOffset(SourceLoc element, std::string_view name, std::size_t offset) const {
   SourceLoc loc = attr(element, name);
   if (loc.offset == element.offset) return loc;  // attribute not found
-  std::string_view line = sources.lineText(loc.file, loc.line);
-  std::size_t col = loc.column - 1 + offset;
-  if (col < line.size()) {
-    loc.column += static_cast<std::uint32_t>(offset);
-    loc.offset += static_cast<std::uint32_t>(offset);
+  // `offset` counts bytes of the value as the parser saw it; the file holds it escaped
+  // (a condition's "&&" is written "&amp;&amp;"), so walk the raw text one character or one
+  // entity reference at a time.
+  std::string_view text = sources.contents(loc.file);
+  char quote = loc.offset > 0 ? text[loc.offset - 1] : '"';
+  std::size_t end = std::min(text.find(quote, loc.offset), text.size());
+  std::size_t raw = loc.offset;
+  for (std::size_t i = 0; i < offset && raw < end; ++i) {
+    std::size_t semicolon = text[raw] == '&' ? text.find(';', raw) : std::string_view::npos;
+    raw = semicolon < end ? semicolon + 1 : raw + 1;
   }
-  return loc;
+  return sources.locationOf(loc.file, raw);
 }
 
 const resolve::ResolvedSubstate& CheckContext::resolved(const model::Group& group, const model::Substate& sub) {

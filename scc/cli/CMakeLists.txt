@@ -1,7 +1,8 @@
 find_package(CLI11 CONFIG REQUIRED)
 
-add_library(scc_cli_commands STATIC Session.cpp ValidateCommand.cpp FormatCommand.cpp RunCommand.cpp)
-target_link_libraries(scc_cli_commands PUBLIC scc_check scc_runtime)
+add_library(scc_cli_commands STATIC Session.cpp ValidateCommand.cpp FormatCommand.cpp RunCommand.cpp
+                                    GenerateCommand.cpp)
+target_link_libraries(scc_cli_commands PUBLIC scc_check scc_gen scc_runtime)
 target_compile_definitions(scc_cli_commands PRIVATE SCC_VERSION="${PROJECT_VERSION}")
 scc_warnings(scc_cli_commands)
 

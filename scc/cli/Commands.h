@@ -52,6 +52,20 @@ struct RunOptions {
 };
 int runRun(const RunOptions& options);
 
+struct GenerateOptions {
+  PackagePathOptions paths;
+  DiagnosticOptions diagnostics;
+  std::string outDir;
+  std::optional<std::string> skeletons;  // write missing <State>.h/.cpp here
+  std::optional<std::string> userCode;   // where <State>.h files are (default: the group's folder)
+  std::optional<std::string> templates;  // template folder (default: scc's own)
+  bool listOutputs = false;
+  bool listInputs = false;
+  std::optional<std::string> depfile;  // Makefile-style dependencies of the outputs, for build tools
+  std::vector<std::string> groupFiles;
+};
+int runGenerate(const GenerateOptions& options);
+
 struct FormatOptions {
   DiagnosticOptions diagnostics;
   bool check = false;

@@ -1,5 +1,8 @@
 // scc format: rewrite statechart files in canonical (editor) form, or --check that they are.
+#include <algorithm>
 #include <iostream>
+#include <string_view>
+#include <utility>
 
 #include "scc/cli/Commands.h"
 #include "scc/cli/Session.h"
@@ -8,6 +11,39 @@
 #include "scc/support/Files.h"
 
 namespace scc::cli {
+namespace {
+
+// The start of the first line where `actual` and `canonical` differ, and that line as scc
+// would write it (empty when the canonical text ends there).
+std::pair<std::size_t, std::string_view> firstDifference(std::string_view actual,
+                                                         std::string_view canonical) {
+  std::size_t n = std::min(actual.size(), canonical.size());
+  std::size_t i = 0;
+  while (i < n && actual[i] == canonical[i])
+    ++i;
+  std::size_t lineStart = actual.rfind('\n', i == 0 ? 0 : i - 1);
+  lineStart = lineStart == std::string_view::npos || i == 0 ? 0 : lineStart + 1;
+  std::string_view wanted = canonical.substr(std::min(lineStart, canonical.size()));
+  return {lineStart, wanted.substr(0, wanted.find('\n'))};
+}
+
+void reportNotCanonical(Session& session, FileId file, const std::string& path,
+                        std::string_view canonical) {
+  auto [offset, wanted] = firstDifference(session.sources.contents(file), canonical);
+  auto& d = session.diags.report(Rule::NotCanonical, session.sources.locationOf(file, offset),
+                                 "file is not in canonical form; run 'scc format " + path + "'");
+  if (wanted.empty()) {
+    d.note("scc format ends the file here");
+    return;
+  }
+  // Indentation is a common difference: show tabs, which would otherwise look like spaces.
+  std::string shown;
+  for (char c : wanted)
+    shown += c == '\t' ? std::string("\\t") : std::string(1, c);
+  d.note("scc format writes this line as \"" + shown + "\"");
+}
+
+}  // namespace
 
 int runFormat(const FormatOptions& options) {
   Session session(options.diagnostics);
@@ -18,8 +54,7 @@ int runFormat(const FormatOptions& options) {
     if (!canonical) continue;
     if (*canonical == session.sources.contents(*file)) continue;
     if (options.check) {
-      session.diags.report(Rule::NotCanonical, SourceLoc{*file, 0, 0, 0},
-                           "file is not in canonical form; run 'scc format " + path + "'");
+      reportNotCanonical(session, *file, path, *canonical);
       continue;
     }
     std::string error;

@@ -14,7 +14,8 @@ void addPackagePath(CLI::App& app, PackagePathOptions& o) {
   app.add_option("--package-path,-P", o.packagePath,
                  "Folder searched (recursively) for statechart groups; repeatable, searched in order before "
                  "SCC_PACKAGE_PATH and scc's own packages")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->expected(1);
   app.add_flag("--no-default-package-path", o.noDefaultPackagePath,
                "Do not search the packages scc ships (SccUtility, ...)");
 }
@@ -61,17 +62,43 @@ int main(int argc, char** argv) {
       ->type_name("PROFILE");
   cmdRun->add_flag("--single-process", run.singleProcess, "Run every group in this process (the only mode in this version)");
   cmdRun->add_option("--input,-i", run.inputs, "Input of the top state, as JSON (5, \"text\", {\"x\":1,...}, [..]); repeatable")
-      ->type_name("NAME=JSON");
+      ->type_name("NAME=JSON")
+      ->expected(1);
   cmdRun->add_option("--trace", run.trace, "Write every event, state entry/exit and transition as JSON lines")
       ->type_name("FILE.jsonl");
   cmdRun->add_option("--result", run.result, "Write the end state, outputs and duration as JSON")->type_name("FILE.json");
   cmdRun->add_option("--timeout-ms", run.timeoutMs, "Stop the run (onBreak) after N milliseconds; exit 3")
       ->type_name("N")
       ->check(CLI::PositiveNumber);
-  cmdRun->add_option("--plugin", run.plugins, "Load this group plugin (lib<Group>Plugin.so); repeatable")->type_name("FILE");
-  cmdRun->add_option("--plugin-path", run.pluginPaths, "Folder searched for group plugins; repeatable")->type_name("DIR");
+  cmdRun->add_option("--plugin", run.plugins, "Load this group plugin (lib<Group>Plugin.so); repeatable")->type_name("FILE")->expected(1);
+  cmdRun->add_option("--plugin-path", run.pluginPaths, "Folder searched for group plugins; repeatable")
+      ->type_name("DIR")
+      ->expected(1);
   cmdRun->add_option("GROUPFILE", run.groupFile, "The group file (*.scgxml)")->required();
   cmdRun->add_option("STATE", run.state, "The state to run")->required();
+
+  GenerateOptions generate;
+  CLI::App* cmdGenerate = app.add_subcommand("generate", "Write typed C++ wrappers, the plugin entry and user-code skeletons");
+  addPackagePath(*cmdGenerate, generate.paths);
+  addDiagnostics(*cmdGenerate, generate.diagnostics, true);
+  cmdGenerate->add_option("-o,--output", generate.outDir, "Folder for the generated files (one subfolder per group)")
+      ->type_name("OUTDIR")
+      ->required();
+  cmdGenerate->add_option("--skeletons", generate.skeletons,
+                          "Write <State>.h/.cpp here for the states that have none; existing files are never touched")
+      ->type_name("SRCDIR");
+  cmdGenerate->add_option("--user-code", generate.userCode,
+                          "Where the states' <State>.h files are (default: the group's folder)")
+      ->type_name("DIR");
+  cmdGenerate->add_option("--templates", generate.templates, "Mustache templates to use instead of scc's own")
+      ->type_name("DIR");
+  cmdGenerate->add_flag("--list-outputs", generate.listOutputs, "Print the files that would be generated; write nothing");
+  cmdGenerate->add_flag("--list-inputs", generate.listInputs,
+                        "Print the XML files the generated code depends on; write nothing");
+  cmdGenerate->add_option("--depfile", generate.depfile,
+                          "Also write the XML files the outputs depend on, as a Makefile rule (for CMake/Ninja)")
+      ->type_name("FILE");
+  cmdGenerate->add_option("GROUPFILE", generate.groupFiles, "Group files (*.scgxml)")->required();
 
   FormatOptions format;
   CLI::App* cmdFormat = app.add_subcommand("format", "Rewrite statechart files in canonical (editor) form");
@@ -102,6 +129,7 @@ int main(int argc, char** argv) {
     if (cmdValidate->parsed()) return runValidate(validate);
     if (cmdFormat->parsed()) return runFormat(format);
     if (cmdRun->parsed()) return runRun(run);
+    if (cmdGenerate->parsed()) return runGenerate(generate);
   } catch (const std::exception& e) {
     std::cerr << "scc: internal error: " << e.what() << '\n';
     return kExitInternal;

@@ -154,7 +154,7 @@ int runRun(const RunOptions& options) {
   Session session(options.diagnostics);
   std::error_code ec;
   if (!fs::is_regular_file(options.groupFile, ec)) return usageError("'" + options.groupFile + "' is not a group file");
-  session.setUpPackagePath(options.paths, {fs::path(options.groupFile)});
+  session.setUpPackagePath(options.paths, {resolve::packageRootOf(options.groupFile)});
   session.workspace.load();
   auto found = session.workspace.groupsUnder(options.groupFile);
   if (found.empty()) return session.finish() == kExitOk ? usageError("no group in '" + options.groupFile + "'") : kExitDiagnostics;

@@ -44,7 +44,13 @@ int runValidate(const ValidateOptions& options) {
     }
     roots.push_back(p);
   }
-  session.setUpPackagePath(options.paths, roots);
+  // A group file brings its package along (its profiles and its sibling groups).
+  std::vector<fs::path> searchRoots;
+  for (const fs::path& root : roots) {
+    std::error_code ec;
+    searchRoots.push_back(fs::is_regular_file(root, ec) ? resolve::packageRootOf(root) : root);
+  }
+  session.setUpPackagePath(options.paths, searchRoots);
   session.workspace.load();
 
   std::vector<const model::Group*> groups;

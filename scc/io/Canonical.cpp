@@ -18,6 +18,22 @@ const xmlNode* findDroppedContent(const xmlNode* n) {
   return nullptr;
 }
 
+// Where the comment or processing instruction starts. libxml2 records only a line for it (and
+// for a comment that spans lines not necessarily the first): the start is the last "<!--" or
+// "<?" on that line or before it.
+SourceLoc droppedContentLoc(const xmlNode* dropped, FileId file, const SourceManager& sources) {
+  std::string_view opener = dropped->type == XML_COMMENT_NODE ? "<!--" : "<?";
+  auto line = static_cast<std::uint32_t>(xmlGetLineNo(dropped));
+  for (std::uint32_t l = line; l >= 1 && l + 1000 > line; --l) {
+    std::string_view text = sources.lineText(file, l);
+    std::size_t at = text.rfind(opener);
+    if (at == std::string_view::npos) continue;
+    std::string_view all = sources.contents(file);
+    return sources.locationOf(file, static_cast<std::size_t>(text.data() - all.data()) + at);
+  }
+  return SourceLoc{file, line, line != 0 ? 1U : 0U, 0};
+}
+
 }  // namespace
 
 std::optional<std::string> canonicalText(FileId file, const SourceManager& sources, DiagnosticEngine& diags) {
@@ -26,7 +42,7 @@ std::optional<std::string> canonicalText(FileId file, const SourceManager& sourc
     detail::DocPtr doc = detail::parseXml(file, sources, diags);
     if (!doc) return std::nullopt;
     if (const xmlNode* dropped = findDroppedContent(doc->children)) {
-      SourceLoc loc{file, static_cast<std::uint32_t>(xmlGetLineNo(dropped)), 1, 0};
+      SourceLoc loc = droppedContentLoc(dropped, file, sources);
       diags.report(Rule::NotCanonical, loc,
                    std::string(dropped->type == XML_COMMENT_NODE ? "an XML comment" : "a processing instruction") +
                        " would be lost by rewriting this file; scc format leaves the file unchanged")

@@ -64,6 +64,7 @@ private:
   };
 
   void readParameters(const xmlNode* list, std::vector<model::Parameter>& out) {
+    out.reserve(out.size() + elementCount(list));
     for (const xmlNode* p = firstElement(list); p != nullptr; p = nextElement(p)) {
       model::Parameter param;
       param.loc = cursor_.locate(p);
@@ -71,6 +72,7 @@ private:
       param.type = attributeOr(p, "type");
       param.docType = attribute(p, "docType");
       param.optionalText = attributeOr(p, "optional", "no");
+      param.defaults.reserve(elementCount(p));
       for (const xmlNode* d = firstElement(p); d != nullptr; d = nextElement(d)) {
         if (isElement(d, "Description")) {
           cursor_.locate(d);
@@ -89,6 +91,7 @@ private:
   }
 
   void readSubstates(const xmlNode* list, model::State& state) {
+    state.substates.reserve(state.substates.size() + elementCount(list));
     for (const xmlNode* s = firstElement(list); s != nullptr; s = nextElement(s)) {
       model::Substate sub;
       sub.loc = cursor_.locate(s);
@@ -112,6 +115,7 @@ private:
   }
 
   void readEvents(const xmlNode* list, model::State& state) {
+    state.events.reserve(state.events.size() + elementCount(list));
     for (const xmlNode* e = firstElement(list); e != nullptr; e = nextElement(e)) {
       model::Event ev;
       ev.loc = cursor_.locate(e);
@@ -125,6 +129,7 @@ private:
   }
 
   void readMappings(const xmlNode* list, model::ParameterMappingList& out) {
+    out.reserve(out.size() + elementCount(list));
     for (const xmlNode* m = firstElement(list); m != nullptr; m = nextElement(m)) {
       model::ParameterMapping pm;
       pm.loc = cursor_.locate(m);
@@ -139,6 +144,7 @@ private:
 
   void readSupportPoints(const xmlNode* list, model::SupportPoints& out) {
     out.present = true;
+    out.points.reserve(out.points.size() + elementCount(list));
     for (const xmlNode* p = firstElement(list); p != nullptr; p = nextElement(p)) {
       out.points.push_back({attributeOr(p, "posX"), attributeOr(p, "posY"), cursor_.locate(p)});
     }
@@ -157,6 +163,7 @@ private:
   }
 
   void readTransitions(const xmlNode* list, model::State& state) {
+    state.transitions.reserve(state.transitions.size() + elementCount(list));
     for (const xmlNode* t = firstElement(list); t != nullptr; t = nextElement(t)) {
       model::Transition tr;
       tr.loc = cursor_.locate(t);

@@ -43,7 +43,35 @@ const json& member(const json& obj, const char* key, std::string_view where) {
 
 float toFloat(const json& j, std::string_view what) {
   if (!j.is_number()) throw Fail{std::string(what) + " must be a number, found " + describe(j)};
-  return static_cast<float>(j.get<double>());
+  double d = j.get<double>();
+  // Beyond half a step above the largest float a conversion would not round but overflow
+  // (undefined behaviour); up to there it rounds to the largest float.
+  constexpr double kLimit = static_cast<double>(std::numeric_limits<float>::max()) + 0x1p103;
+  if (std::fabs(d) >= kLimit)
+    throw Fail{std::string(what) + " " + j.dump() + " does not fit in a float"};
+  return static_cast<float>(d);
+}
+
+// An integer of at most 32 bits, from any JSON number that holds one exactly. Unsigned and
+// large numbers are checked before any conversion, so that none wraps around.
+std::int32_t toInt32(const json& v, std::string_view what) {
+  constexpr auto kMin = std::numeric_limits<std::int32_t>::min();
+  constexpr auto kMax = std::numeric_limits<std::int32_t>::max();
+  bool fits = false;
+  if (v.is_number_unsigned()) {
+    fits = v.get<std::uint64_t>() <= static_cast<std::uint64_t>(kMax);
+  } else if (v.is_number_integer()) {
+    fits = v.get<std::int64_t>() >= kMin && v.get<std::int64_t>() <= kMax;
+  } else if (v.is_number_float()) {
+    double d = v.get<double>();
+    if (std::trunc(d) != d) throw Fail{"expected " + std::string(what) + ", found a number"};
+    fits = d >= kMin && d <= kMax;
+  } else {
+    throw Fail{"expected " + std::string(what) + ", found " + describe(v)};
+  }
+  if (!fits) throw Fail{"integer " + v.dump() + " does not fit in an int"};
+  return v.is_number_float() ? static_cast<std::int32_t>(v.get<double>())
+                             : static_cast<std::int32_t>(v.get<std::int64_t>());
 }
 
 std::string toString(const json& j, std::string_view what) {
@@ -73,19 +101,8 @@ Value decodeSingle(const json& v, TypeKind kind) {
     case TypeKind::Bool:
       if (!v.is_boolean()) throw Fail{"expected true or false, found " + describe(v)};
       return v.get<bool>();
-    case TypeKind::Int: {
-      if (!v.is_number_integer() && !v.is_number_unsigned()) {
-        if (v.is_number_float() && std::trunc(v.get<double>()) == v.get<double>()) {
-          return static_cast<std::int32_t>(v.get<double>());
-        }
-        throw Fail{"expected an integer, found " + describe(v)};
-      }
-      auto i = v.get<std::int64_t>();
-      if (i < std::numeric_limits<std::int32_t>::min() || i > std::numeric_limits<std::int32_t>::max()) {
-        throw Fail{"integer " + std::to_string(i) + " does not fit in an int"};
-      }
-      return static_cast<std::int32_t>(i);
-    }
+    case TypeKind::Int:
+      return toInt32(v, "an integer");
     case TypeKind::Float: return toFloat(v, where);
     case TypeKind::Double:
       if (!v.is_number()) throw Fail{"expected a number, found " + describe(v)};
@@ -103,8 +120,8 @@ Value decodeSingle(const json& v, TypeKind kind) {
       const json& rows = member(v, "rows", where);
       const json& cols = member(v, "cols", where);
       if (!rows.is_number_integer() || !cols.is_number_integer()) throw Fail{"rows and cols must be integers"};
-      m.rows = rows.get<std::int32_t>();
-      m.cols = cols.get<std::int32_t>();
+      m.rows = toInt32(rows, "an integer for rows");
+      m.cols = toInt32(cols, "an integer for cols");
       if (m.rows < 0 || m.cols < 0 || m.rows > 4096 || m.cols > 4096) throw Fail{"matrix size out of range"};
       const json& data = member(v, "data", where);
       if (!data.is_array()) throw Fail{"data must be an array"};
@@ -186,13 +203,25 @@ Value decodePlain(const json& j, const model::Type& type) {
   if (type.kind == TypeKind::List) {
     if (!j.is_array()) throw Fail{"expected a JSON array for " + type.docName() + ", found " + describe(j)};
     model::ValueList list{type.element, {}};
-    for (const json& item : j) list.items.push_back(decodeSingle(item, type.element));
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      try {
+        list.items.push_back(decodeSingle(j[i], type.element));
+      } catch (const Fail& f) {
+        throw Fail{"element " + std::to_string(i) + ": " + f.message};
+      }
+    }
     return list;
   }
   if (type.kind == TypeKind::Map) {
     if (!j.is_object()) throw Fail{"expected a JSON object for " + type.docName() + ", found " + describe(j)};
     model::ValueMap map{type.element, {}};
-    for (const auto& [key, item] : j.items()) map.items.emplace(key, decodeSingle(item, type.element));
+    for (const auto& [key, item] : j.items()) {
+      try {
+        map.items.emplace(key, decodeSingle(item, type.element));
+      } catch (const Fail& f) {
+        throw Fail{"key '" + key + "': " + f.message};
+      }
+    }
     return map;
   }
   return decodeSingle(j, type.kind);

@@ -1,4 +1,5 @@
 // Serialises model::State, model::Group and the profile tree in the editor's style.
+#include <algorithm>
 #include <functional>
 
 #include "scc/io/XmlWriter.h"
@@ -9,13 +10,27 @@ namespace {
 
 using detail::XmlOut;
 
+// The editor writes parameters and substates sorted by name (byte order: upper case first), so
+// a model built in code or edited by hand comes out as the editor would write it.
+template <typename T>
+std::vector<const T*> sortedByName(const std::vector<T>& items) {
+  std::vector<const T*> out;
+  out.reserve(items.size());
+  for (const T& item : items)
+    out.push_back(&item);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const T* a, const T* b) { return a->name < b->name; });
+  return out;
+}
+
 void writeParameters(XmlOut& x, std::string_view tag, const std::vector<model::Parameter>& params) {
   if (params.empty()) {
     x.emptyList(tag);
     return;
   }
   x.openList(tag);
-  for (const model::Parameter& p : params) {
+  for (const model::Parameter* param : sortedByName(params)) {
+    const model::Parameter& p = *param;
     x.open("Parameter").attr("name", p.name).attr("type", p.type);
     if (p.docType) x.attr("docType", *p.docType);
     x.attr("optional", p.optionalText);
@@ -71,7 +86,8 @@ void writeSubstates(XmlOut& x, const std::vector<model::Substate>& substates) {
     return;
   }
   x.openList("Substates");
-  for (const model::Substate& s : substates) {
+  for (const model::Substate* substate : sortedByName(substates)) {
+    const model::Substate& s = *substate;
     x.open(model::substateElementName(s.kind)).attr("name", s.name);
     switch (s.kind) {
       case model::SubstateKind::Local: x.attr("refuuid", s.refuuid); break;

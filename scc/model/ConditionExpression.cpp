@@ -32,6 +32,10 @@ struct ParseError {
   std::size_t offset;
 };
 
+// Deeper nesting of '(' and '!' is refused: the parser recurses once per level, and an
+// expression comes from an XML attribute that may be megabytes long.
+constexpr std::size_t kMaxDepth = 256;
+
 bool isIdentChar(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == ':';
 }
@@ -100,16 +104,27 @@ private:
   std::uint32_t parseUnary() {
     skipSpace();
     if (pos_ < text_.size() && text_[pos_] == '!' && text_.substr(pos_, 2) != "!=") {
+      enter();
       ++pos_;
       std::uint32_t inner = parseUnary();
+      --depth_;
       return addNode({ConditionTerm::Op::Not, 0, {inner}});
     }
-    if (consume("(")) {
+    if (pos_ < text_.size() && text_[pos_] == '(') {
+      enter();
+      ++pos_;
       std::uint32_t inner = parseOr();
       if (!consume(")")) fail("expected ')'");
+      --depth_;
       return inner;
     }
     return parseLiteral();
+  }
+
+  void enter() {
+    if (++depth_ > kMaxDepth)
+      fail("the condition is nested too deeply (more than " + std::to_string(kMaxDepth) +
+           " levels of '(' and '!')");
   }
 
   std::string parseSegment() {
@@ -117,9 +132,9 @@ private:
     if (pos_ < text_.size() && text_[pos_] == '"') {
       std::size_t end = text_.find('"', pos_ + 1);
       if (end == std::string_view::npos) fail("unterminated quoted name");
+      if (end == pos_ + 1) fail("empty quoted name");
       std::string s(text_.substr(pos_ + 1, end - pos_ - 1));
       pos_ = end + 1;
-      if (s.empty()) fail("empty quoted name");
       return s;
     }
     std::size_t start = pos_;
@@ -206,6 +221,7 @@ private:
 
   std::string_view text_;
   std::size_t pos_ = 0;
+  std::size_t depth_ = 0;
   ConditionTerm term_;
 };
 

@@ -6,22 +6,22 @@ namespace scc::resolve {
 namespace {
 
 constexpr std::array kProxies = {
-    ProxyInfo{"kinematicUnit", "KinematicUnit", "getKinematicUnit", "joint position/velocity/torque control"},
+    ProxyInfo{"kinematicUnit", "KinematicUnit", "getKinematicUnit", "joint position/velocity/torque control", "runtime/components/KinematicUnit.h"},
     ProxyInfo{"kinematicUnitObserver", "KinematicUnitObserver", "getKinematicUnitObserver",
-              "datafields jointangles.*, jointvelocities.*, jointtorques.*"},
-    ProxyInfo{"robotStateComponent", "RobotStateComponent", "getRobotStateComponent", "forward kinematics and frames"},
-    ProxyInfo{"tcpControlUnit", "TCPControlUnit", "getTCPControlUnit", "Cartesian TCP velocity and pose control"},
-    ProxyInfo{"handUnit", "HandUnit", "getHandUnit", "open, close and shape the hands"},
-    ProxyInfo{"platformUnit", "PlatformUnit", "getPlatformUnit", "holonomic platform motion"},
-    ProxyInfo{"platformUnitObserver", "PlatformUnitObserver", "getPlatformUnitObserver", "platform pose datafields"},
-    ProxyInfo{"forceTorqueObserver", "ForceTorqueObserver", "getForceTorqueObserver", "datafields forces.*, torques.*"},
-    ProxyInfo{"objectMemoryObserver", "ObjectMemoryObserver", "getObjectMemoryObserver", "object and hand poses"},
-    ProxyInfo{"conditionHandler", "ConditionHandler", "getConditionHandler", "installs conditions on observers"},
-    ProxyInfo{"systemObserver", "SystemObserver", "getSystemObserver", "timers and counters"},
-    ProxyInfo{"simulatorInterface", "Simulator", "getSimulatorInterface", "the simulated world (objects, reset)"},
-    ProxyInfo{"priorKnowledge", "PriorKnowledge", "getPriorKnowledge", "object classes known in advance"},
-    ProxyInfo{"workingMemory", "WorkingMemory", "getWorkingMemory", "object instances seen by the robot"},
-    ProxyInfo{"headIKUnit", "HeadIKUnit", "getHeadIKUnit", "gaze control (look at a point)"},
+              "datafields jointangles.*, jointvelocities.*, jointtorques.*", "runtime/components/KinematicUnitObserver.h"},
+    ProxyInfo{"robotStateComponent", "RobotStateComponent", "getRobotStateComponent", "forward kinematics and frames", "runtime/components/RobotStateComponent.h"},
+    ProxyInfo{"tcpControlUnit", "TCPControlUnit", "getTCPControlUnit", "Cartesian TCP velocity and pose control", "runtime/components/TCPControlUnit.h"},
+    ProxyInfo{"handUnit", "HandUnit", "getHandUnit", "open, close and shape the hands", "runtime/components/HandUnit.h"},
+    ProxyInfo{"platformUnit", "PlatformUnit", "getPlatformUnit", "holonomic platform motion", "runtime/components/PlatformUnit.h"},
+    ProxyInfo{"platformUnitObserver", "PlatformUnitObserver", "getPlatformUnitObserver", "platform pose datafields", "runtime/components/Misc.h"},
+    ProxyInfo{"forceTorqueObserver", "ForceTorqueObserver", "getForceTorqueObserver", "datafields forces.*, torques.*", "runtime/components/ForceTorqueObserver.h"},
+    ProxyInfo{"objectMemoryObserver", "ObjectMemoryObserver", "getObjectMemoryObserver", "object and hand poses", "runtime/components/ObjectMemoryObserver.h"},
+    ProxyInfo{"conditionHandler", "ConditionHandler", "getConditionHandler", "installs conditions on observers", "runtime/components/Misc.h"},
+    ProxyInfo{"systemObserver", "SystemObserver", "getSystemObserver", "timers and counters", "runtime/components/Misc.h"},
+    ProxyInfo{"simulatorInterface", "Simulator", "getSimulatorInterface", "the simulated world (objects, reset)", "runtime/components/Simulator.h"},
+    ProxyInfo{"priorKnowledge", "PriorKnowledge", "getPriorKnowledge", "object classes known in advance", "runtime/components/Memory.h"},
+    ProxyInfo{"workingMemory", "WorkingMemory", "getWorkingMemory", "object instances seen by the robot", "runtime/components/Memory.h"},
+    ProxyInfo{"headIKUnit", "HeadIKUnit", "getHeadIKUnit", "gaze control (look at a point)", "runtime/components/Misc.h"},
 };
 
 }  // namespace

@@ -12,6 +12,7 @@ struct ProxyInfo {
   std::string_view component;  // "KinematicUnit": what scc run offers for it
   std::string_view getter;     // "getKinematicUnit": the generated StatechartContext accessor
   std::string_view summary;
+  std::string_view header;  // the C++ interface, scc::components::<component>, is declared here
 };
 
 std::span<const ProxyInfo> knownProxies();

@@ -4,10 +4,24 @@
 #include <set>
 
 #include "scc/io/XmlReader.h"
+#include "scc/support/Files.h"
 #include "scc/support/Text.h"
 
 namespace scc::resolve {
 namespace fs = std::filesystem;
+
+fs::path packageRootOf(const fs::path& groupFile) {
+  fs::path dir = groupFile.parent_path();
+  // .../<Package>/source/<Package>/statecharts/<Group>
+  fs::path statecharts = dir.parent_path();
+  fs::path inner = statecharts.parent_path();
+  fs::path source = inner.parent_path();
+  if (statecharts.filename() == "statecharts" && source.filename() == "source" &&
+      source.parent_path().filename() == inner.filename()) {
+    return source.parent_path();
+  }
+  return dir.empty() ? fs::path(".") : dir;
+}
 
 void Workspace::addSearchRoot(const fs::path& root) {
   fs::path normal = root.lexically_normal();
@@ -105,9 +119,22 @@ void Workspace::loadStates(model::Group& group) {
   bool unreadable = false;
   for (model::StateEntry& entry : group.states) {
     fs::path statePath = group.dir / entry.filename;
-    listed.insert(fs::path(entry.filename).lexically_normal().string());
-    std::error_code ec;
-    if (!fs::exists(statePath, ec)) {
+    // A file listed twice is read once: a second copy of the state would clash with the first
+    // (same uuid, same name) and hide the real mistake, the duplicate entry (SCC1007).
+    if (!listed.insert(fs::path(entry.filename).lexically_normal().string()).second) continue;
+    // A group's states live in its folder (FORMAT.md). A path that leaves it is never read: a
+    // group file from elsewhere must not make scc read, and quote, any file on the machine.
+    if (!staysInside(entry.filename)) {
+      unreadable = true;
+      diags_
+          .report(Rule::GroupStateOutside, sources_.attributeLoc(entry.loc, "filename"),
+                  "group '" + group.name + "' lists state file '" + entry.filename +
+                      "', which is outside the group's folder; it is not read")
+          .note("state files are named relative to the group file and lie in its folder "
+                "(FORMAT.md)");
+      continue;
+    }
+    if (isMissing(statePath)) {
       unreadable = true;
       continue;  // reported by the check (SCC1001), with suggestions
     }

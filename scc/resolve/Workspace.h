@@ -29,6 +29,11 @@ struct OrphanFile {
   FileId file;
 };
 
+// The package folder that holds a group file: <Package> in
+// <Package>/source/<Package>/statecharts/<Group>/<Group>.scgxml; the group's folder when the
+// file is not in that layout. Used so that a group file brings its package's profiles along.
+std::filesystem::path packageRootOf(const std::filesystem::path& groupFile);
+
 class Workspace {
 public:
   Workspace(SourceManager& sources, DiagnosticEngine& diags) : sources_(sources), diags_(diags) {}

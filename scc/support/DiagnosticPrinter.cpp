@@ -1,7 +1,9 @@
 #include "scc/support/DiagnosticPrinter.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string_view>
 
 namespace scc {
 namespace {
@@ -17,21 +19,65 @@ const char* colorOf(Severity s) {
   return "";
 }
 
+// Length of the well-formed UTF-8 sequence that starts at s[i], or 0 if there is none.
+std::size_t utf8Length(std::string_view s, std::size_t i) {
+  auto lead = static_cast<unsigned char>(s[i]);
+  std::size_t n = lead < 0x80           ? 1
+                  : (lead >> 5) == 0x6  ? 2
+                  : (lead >> 4) == 0xE  ? 3
+                  : (lead >> 3) == 0x1E ? 4
+                                        : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
+  }
+  return n;
+}
+
+bool isContinuationByte(char c) {
+  return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
+}
+
+// The source line as it may be shown on a terminal: control characters and broken UTF-8 (a
+// binary file, a line cut in the middle of a character) become '?', so that no escape sequence
+// reaches the terminal. `marker` gets the blanks that put a caret under byte `caretByte`, one
+// per character (a tab stays a tab so that it lines up).
+void renderLine(std::string_view line, std::size_t caretByte, std::string& shown,
+                std::string& marker) {
+  for (std::size_t i = 0; i < line.size();) {
+    std::size_t n = utf8Length(line, i);
+    auto c = static_cast<unsigned char>(line[i]);
+    bool printable = n > 1 || (n == 1 && (c == '\t' || (c >= 0x20 && c != 0x7F)));
+    if (printable) {
+      shown.append(line.substr(i, n));
+    } else {
+      shown += '?';
+      n = 1;
+    }
+    if (i < caretByte) marker += c == '\t' ? '\t' : ' ';
+    i += n;
+  }
+}
+
 void printCaret(std::ostream& out, const SourceManager& sources, SourceLoc loc, bool color) {
   if (!loc.valid() || !loc.hasLine()) return;
   std::string_view line = sources.lineText(loc.file, loc.line);
   if (line.empty()) return;
   std::size_t col = loc.column == 0 ? 0 : loc.column - 1;
   std::size_t begin = 0;
+  bool cutEnd = false;
   if (line.size() > kCaretWindow) {
     begin = col > kCaretWindow / 2 ? col - kCaretWindow / 2 : 0;
+    // Start on a character, not inside one.
+    while (begin > 0 && begin < line.size() && isContinuationByte(line[begin]))
+      --begin;
+    cutEnd = begin + kCaretWindow < line.size();
     line = line.substr(begin, kCaretWindow);
   }
+  std::string shown;
   std::string marker;
-  for (std::size_t i = begin; i < col && i - begin < line.size(); ++i) {
-    marker += line[i - begin] == '\t' ? '\t' : ' ';
-  }
-  out << (begin > 0 ? "..." : "") << line << (line.size() == kCaretWindow ? "..." : "") << '\n';
+  renderLine(line, col - std::min(col, begin), shown, marker);
+  out << (begin > 0 ? "..." : "") << shown << (cutEnd ? "..." : "") << '\n';
   out << (begin > 0 ? "   " : "") << marker << (color ? "\x1b[1;32m^\x1b[0m" : "^") << '\n';
 }
 
@@ -48,6 +94,12 @@ void printOne(std::ostream& out, const SourceManager& sources, SourceLoc loc, Se
   if (options.color) out << "\x1b[0m";
   out << '\n';
   if (options.caret) printCaret(out, sources, loc, options.color);
+}
+
+// File names and messages may hold bytes that are not UTF-8 (paths on Linux are bytes): they
+// are replaced rather than failing the whole output.
+std::string dumpJson(const nlohmann::json& doc) {
+  return doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 nlohmann::json locationJson(const SourceManager& sources, SourceLoc loc) {
@@ -127,7 +179,7 @@ void printJson(std::ostream& out, const DiagnosticEngine& engine) {
   doc["diagnostics"] = std::move(list);
   doc["errors"] = engine.errorCount();
   doc["warnings"] = engine.warningCount();
-  out << doc.dump(2) << '\n';
+  out << dumpJson(doc) << '\n';
 }
 
 void printSarif(std::ostream& out, const DiagnosticEngine& engine, const std::string& toolVersion) {
@@ -170,7 +222,7 @@ void printSarif(std::ostream& out, const DiagnosticEngine& engine, const std::st
   doc["$schema"] = "https://json.schemastore.org/sarif-2.1.0.json";
   doc["version"] = "2.1.0";
   doc["runs"] = nlohmann::json::array({std::move(run)});
-  out << doc.dump(2) << '\n';
+  out << dumpJson(doc) << '\n';
 }
 
 }  // namespace scc

@@ -9,11 +9,26 @@
 namespace scc {
 namespace fs = std::filesystem;
 
+bool isMissing(const fs::path& path) {
+  std::error_code ec;
+  return fs::status(path, ec).type() == fs::file_type::not_found;
+}
+
+bool staysInside(const fs::path& relative) {
+  if (relative.empty() || relative.has_root_path()) return false;
+  fs::path normal = relative.lexically_normal();
+  return normal.empty() || *normal.begin() != "..";
+}
+
 std::optional<std::string> readFile(const fs::path& path, std::string& error) {
   std::error_code ec;
   auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) {
+  if (status.type() == fs::file_type::not_found) {
     error = "no such file";
+    return std::nullopt;
+  }
+  if (ec) {  // a symlink loop, a folder on the way that may not be searched, ...
+    error = ec.message();
     return std::nullopt;
   }
   if (fs::is_directory(status)) {

@@ -10,6 +10,15 @@ namespace scc {
 // says what went wrong ("is a directory", "permission denied", ...).
 std::optional<std::string> readFile(const std::filesystem::path& path, std::string& error);
 
+// True only if nothing exists at `path` (no such file, or a parent is missing). A path that
+// cannot be examined (a symlink loop, no permission) is not missing: reading it says why.
+bool isMissing(const std::filesystem::path& path);
+
+// True if `relative`, a path written in a file, stays inside the folder it is relative to: not
+// absolute and not leaving it through "..". Decided on the text alone, so a path that escapes
+// is refused before anything is read.
+bool staysInside(const std::filesystem::path& relative);
+
 // Writes `contents` unless the file already holds exactly that; returns true if it wrote.
 // On failure sets `error` and returns false.
 bool writeFileIfChanged(const std::filesystem::path& path, const std::string& contents,

@@ -1,6 +1,6 @@
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
 add_executable(scc_unit_tests ${unit_sources})
-target_link_libraries(scc_unit_tests PRIVATE scc_check GTest::gtest_main GTest::gmock)
+target_link_libraries(scc_unit_tests PRIVATE scc_check GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json)
 target_compile_definitions(scc_unit_tests PRIVATE SCC_SAMPLES_DIR="${SCC_SAMPLES_DIR}"
                                                   SCC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 scc_warnings(scc_unit_tests)

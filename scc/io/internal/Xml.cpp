@@ -4,6 +4,7 @@
 #include <libxml/xmlerror.h>
 
 #include <climits>
+#include <memory>
 #include <mutex>
 
 #include "scc/support/Text.h"
@@ -33,10 +34,29 @@ void initLibxml() {
 
 void silentGenericError(void*, const char*, ...) {}
 
+// One parser context per thread, used for every file: xmlCtxtReadMemory resets it before each
+// parse (well-formedness, stop state, errors, options), and its dictionary of element and
+// attribute names is shared by the documents it builds instead of being rebuilt for each file.
+struct ParserCtxtDeleter {
+  void operator()(xmlParserCtxt* ctxt) const { xmlFreeParserCtxt(ctxt); }
+};
+
+xmlParserCtxtPtr threadParserContext() {
+  thread_local std::unique_ptr<xmlParserCtxt, ParserCtxtDeleter> ctxt;
+  if (!ctxt) ctxt.reset(xmlNewParserCtxt());
+  return ctxt.get();
+}
+
 std::string cleanMessage(const char* message) {
   std::string m = message != nullptr ? message : "XML error";
   while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
   return m;
+}
+
+// True if `loc` is at (or past) the end of the file: the error is that the file stops early.
+bool atEndOfFile(SourceLoc loc, const SourceManager& sources) {
+  SourceLoc end = sources.locationOf(loc.file, sources.contents(loc.file).size());
+  return loc.line > end.line || (loc.line == end.line && loc.column >= end.column);
 }
 
 void onParserError(void* userData, xmlErrorPtr error) {
@@ -50,7 +70,45 @@ void onParserError(void* userData, xmlErrorPtr error) {
   loc.file = pc->file;
   loc.line = error->line > 0 ? static_cast<std::uint32_t>(error->line) : 1;
   loc.column = error->int2 > 0 ? static_cast<std::uint32_t>(error->int2) : 1;
-  pc->diags->report(Rule::XmlMalformed, loc, "XML is not well-formed: " + cleanMessage(error->message));
+  auto& d = pc->diags->report(Rule::XmlMalformed, loc,
+                              "XML is not well-formed: " + cleanMessage(error->message));
+  if (atEndOfFile(loc, *pc->sources)) d.note("the file ends here; it may have been cut short");
+}
+
+// "UTF-16" or "UTF-32" if the text is in one of them (a byte order mark, or the "<" of the
+// first tag as a wide character). libxml2 would read it, but scc's locations, carets and
+// rewrites all work on the bytes as UTF-8, and FORMAT.md says the files are UTF-8.
+std::string_view wideEncoding(std::string_view text) {
+  auto begins = [&](std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; };
+  using namespace std::string_view_literals;
+  if (begins("\x00\x00\xFE\xFF"sv) || begins("\xFF\xFE\x00\x00"sv) || begins("\x00\x00\x00<"sv) ||
+      begins("<\x00\x00\x00"sv)) {
+    return "UTF-32";
+  }
+  if (begins("\xFE\xFF"sv) || begins("\xFF\xFE"sv) || begins("\x00<"sv) || begins("<\x00"sv)) {
+    return "UTF-16";
+  }
+  return {};
+}
+
+// Reports what makes the text unreadable before libxml2 sees it: nothing in it, or a wide
+// encoding. False if it did.
+bool checkText(FileId file, std::string_view text, DiagnosticEngine& diags) {
+  if (trim(text).empty()) {
+    diags.report(Rule::XmlMalformed, SourceLoc{file, 0, 0, 0},
+                 text.empty() ? "the file is empty" : "the file holds nothing but white space");
+    return false;
+  }
+  if (std::string_view wide = wideEncoding(text); !wide.empty()) {
+    diags
+        .report(Rule::XmlNotUtf8, SourceLoc{file, 0, 0, 0},
+                "the file is " + std::string(wide) + " encoded; statechart files are UTF-8")
+        .note("convert it, e.g. iconv -f " + std::string(wide) +
+              " -t UTF-8, and set encoding=\"utf-8\" in its "
+              "XML declaration");
+    return false;
+  }
+  return true;
 }
 
 void onInternalSubset(void* userData, const xmlChar* rootName, const xmlChar*, const xmlChar*) {
@@ -78,7 +136,8 @@ DocPtr parseXml(FileId file, const SourceManager& sources, DiagnosticEngine& dia
     diags.report(Rule::IoUnreadable, SourceLoc{file, 0, 0, 0}, "file is too large to be a statechart file (over 1 GiB)");
     return nullptr;
   }
-  xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
+  if (!checkText(file, text, diags)) return nullptr;
+  xmlParserCtxtPtr ctxt = threadParserContext();
   if (ctxt == nullptr) {
     diags.report(Rule::IoUnreadable, SourceLoc{file, 0, 0, 0}, "out of memory creating the XML parser");
     return nullptr;
@@ -92,10 +151,12 @@ DocPtr parseXml(FileId file, const SourceManager& sources, DiagnosticEngine& dia
   xmlSetGenericErrorFunc(nullptr, silentGenericError);
   const std::string& path = sources.path(file);
   // No XML_PARSE_NOENT (entity substitution), no DTDLOAD/DTDATTR/DTDVALID, no XINCLUDE.
-  const int options = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOCDATA;
+  // XML_PARSE_COMPACT keeps short text (most attribute values) inside its node instead of in an
+  // allocation of its own; it only asks that the tree is not modified, and scc only reads it.
+  const int options = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOCDATA | XML_PARSE_COMPACT;
   xmlDoc* doc = xmlCtxtReadMemory(ctxt, text.data(), static_cast<int>(text.size()), path.c_str(), nullptr, options);
   bool wellFormed = ctxt->wellFormed != 0;
-  xmlFreeParserCtxt(ctxt);
+  ctxt->_private = nullptr;
   DocPtr result(doc);
   if (pc.doctypeRefused) return nullptr;
   if (!result || !wellFormed) {
@@ -112,11 +173,35 @@ DocPtr parseXml(FileId file, const SourceManager& sources, DiagnosticEngine& dia
 LocationCursor::LocationCursor(FileId file, const SourceManager& sources)
     : file_(file), sources_(sources), text_(sources.contents(file)) {}
 
+namespace {
+
+// If a comment, CDATA section or processing instruction starts at `pos`, the offset just past
+// its end (the end of the text if it is not closed); else `pos`.
+std::size_t endOfNonElement(std::string_view text, std::size_t pos) {
+  struct Span {
+    std::string_view open, close;
+  };
+  for (Span span : {Span{"<!--", "-->"}, Span{"<![CDATA[", "]]>"}, Span{"<?", "?>"}}) {
+    if (text.compare(pos, span.open.size(), span.open) != 0) continue;
+    std::size_t close = text.find(span.close, pos + span.open.size());
+    return close == std::string_view::npos ? text.size() : close + span.close.size();
+  }
+  return pos;
+}
+
+}  // namespace
+
 SourceLoc LocationCursor::locate(const xmlNode* element) {
   std::string_view tag = name(element);
   auto recordedLine = static_cast<std::uint32_t>(xmlGetLineNo(element));
   std::size_t pos = offset_;
   while ((pos = text_.find('<', pos)) != std::string_view::npos) {
+    // A tag inside a comment (an old version kept in the file), CDATA or a processing
+    // instruction is no element: skip to its end.
+    if (std::size_t end = endOfNonElement(text_, pos); end != pos) {
+      pos = end;
+      continue;
+    }
     if (text_.compare(pos + 1, tag.size(), tag) == 0) {
       char next = pos + 1 + tag.size() < text_.size() ? text_[pos + 1 + tag.size()] : '>';
       if (next == ' ' || next == '\t' || next == '\n' || next == '\r' || next == '/' || next == '>') break;
@@ -192,6 +277,14 @@ const xmlNode* nextElement(const xmlNode* n) {
     if (c->type == XML_ELEMENT_NODE) return c;
   }
   return nullptr;
+}
+
+std::size_t elementCount(const xmlNode* n) {
+  std::size_t count = 0;
+  for (const xmlNode* c = n->children; c != nullptr; c = c->next) {
+    if (c->type == XML_ELEMENT_NODE) ++count;
+  }
+  return count;
 }
 
 }  // namespace scc::io::detail

@@ -56,5 +56,7 @@ std::string textContent(const xmlNode* element);
 // First child element, next sibling element.
 const xmlNode* firstElement(const xmlNode* n);
 const xmlNode* nextElement(const xmlNode* n);
+// The number of element children of `n` (to reserve room for the model nodes they become).
+std::size_t elementCount(const xmlNode* n);
 
 }  // namespace scc::io::detail

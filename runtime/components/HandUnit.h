@@ -1,0 +1,19 @@
+#pragma once
+// Opening, closing and shaping the hands; a closed hand holds the object between its fingers.
+#include <string>
+#include <vector>
+
+namespace scc::components {
+
+class HandUnit {
+public:
+  virtual ~HandUnit() = default;
+  [[nodiscard]] virtual std::vector<std::string> hands() const = 0;
+  [[nodiscard]] virtual std::vector<std::string> shapeNames(const std::string& hand) const = 0;
+  virtual void open(const std::string& hand) = 0;
+  virtual void close(const std::string& hand) = 0;
+  // Throws std::invalid_argument for an unknown shape.
+  virtual void setShape(const std::string& hand, const std::string& shape) = 0;
+};
+
+}  // namespace scc::components

@@ -1,0 +1,138 @@
+// scc generate: typed C++ wrappers, user-code skeletons and the plugin entry of groups.
+#include <filesystem>
+#include <iostream>
+
+#include "scc/check/Validator.h"
+#include "scc/cli/Commands.h"
+#include "scc/cli/Session.h"
+#include "scc/gen/GroupGenerator.h"
+#include "scc/support/Files.h"
+
+namespace scc::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct WriteCounts {
+  int written = 0;
+  int unchanged = 0;
+};
+
+bool writeInside(const fs::path& root, const gen::GeneratedFile& file, Session& session, bool neverOverwrite,
+                 WriteCounts& counts) {
+  fs::path dest = root / file.path;
+  SourceLoc where{session.sources.addPath(dest.string()), 0, 0, 0};
+  if (!isWithin(root, dest)) {
+    session.diags.report(Rule::GenerateOutsideOutput, where,
+                         "refusing to write outside '" + root.string() + "'");
+    return false;
+  }
+  std::error_code ec;
+  if (neverOverwrite && fs::exists(dest, ec)) return true;  // the user's file: never touched
+  std::string error;
+  bool wrote = false;
+  if (!writeFileIfChanged(dest, file.contents, error, &wrote)) {
+    session.diags.report(Rule::GenerateWriteFailed, where, error);
+    return false;
+  }
+  (wrote ? counts.written : counts.unchanged)++;
+  if (wrote && neverOverwrite) std::cerr << "scc generate: wrote skeleton " << dest.string() << '\n';
+  return true;
+}
+
+std::string escapeMake(const std::string& path) {
+  std::string out;
+  for (char c : path) {
+    if (c == ' ' || c == '#' || c == ':') out += '\\';
+    if (c == '$') out += '$';
+    out += c;
+  }
+  return out;
+}
+
+// "<first output>: <every XML file the group's code depends on>": Ninja and CMake need one
+// target per depfile; the other outputs are written by the same command.
+void writeDepfile(const std::string& path, const fs::path& outDir, const std::vector<const model::Group*>& groups,
+                  Session& session) {
+  std::string rule;
+  for (const model::Group* g : groups) {
+    if (rule.empty()) rule = escapeMake(fs::absolute(outDir / g->name / (g->name + "Plugin.generated.cpp")).string()) + ":";
+    for (const fs::path& p : gen::generationInputs(session.workspace, *g)) rule += " " + escapeMake(fs::absolute(p).string());
+  }
+  std::string error;
+  if (!writeFileIfChanged(path, rule + "\n", error)) {
+    session.diags.report(Rule::GenerateWriteFailed, SourceLoc{session.sources.addPath(path), 0, 0, 0}, error);
+  }
+}
+
+}  // namespace
+
+int runGenerate(const GenerateOptions& options) {
+  Session session(options.diagnostics);
+  // The generated code of a group does not depend on the groups its RemoteStates name, so an
+  // unresolved one is no reason to stop (it still stops scc run).
+  session.diags.overrideSeverity(Rule::RemoteGroupUnresolved, Severity::Warning);
+  if (options.skeletons && options.groupFiles.size() != 1) {
+    std::cerr << "scc generate: --skeletons takes exactly one GROUPFILE\n";
+    return kExitUsage;
+  }
+  std::vector<fs::path> roots;
+  for (const std::string& f : options.groupFiles) {
+    std::error_code ec;
+    if (!fs::is_regular_file(f, ec)) {
+      std::cerr << "scc generate: '" << f << "' is not a group file\n";
+      return kExitUsage;
+    }
+    roots.push_back(resolve::packageRootOf(f));
+  }
+  session.setUpPackagePath(options.paths, roots);
+  session.workspace.load();
+  std::vector<const model::Group*> groups;
+  for (const std::string& f : options.groupFiles) {
+    auto found = session.workspace.groupsUnder(f);
+    if (found.empty()) return session.finish() == kExitOk ? kExitUsage : kExitDiagnostics;
+    groups.push_back(found.front());
+  }
+  check::validate(session.workspace, groups, {});
+  if (session.diags.hasErrors()) return session.finish();
+
+  if (options.listInputs) {
+    for (const model::Group* g : groups) {
+      for (const fs::path& p : gen::generationInputs(session.workspace, *g)) std::cout << p.string() << '\n';
+    }
+    return session.finish();
+  }
+
+  fs::path templatesDir = options.templates ? fs::path(*options.templates) : gen::defaultTemplatesDir();
+  auto templates = gen::TemplateSet::load(templatesDir, session.sources, session.diags);
+  if (!templates) return session.finish();
+
+  fs::path outDir = options.outDir;
+  WriteCounts counts;
+  for (const model::Group* g : groups) {
+    fs::path userCode = options.skeletons ? fs::path(*options.skeletons)
+                                          : (options.userCode ? fs::path(*options.userCode) : g->dir);
+    if (options.skeletons && !options.listOutputs) {
+      for (const gen::GeneratedFile& f : gen::skeletonFiles(*g, *templates)) {
+        writeInside(userCode, f, session, true, counts);
+      }
+    }
+    auto files = gen::generateGroup(session.workspace, *g, userCode, *templates, session.diags);
+    if (!files) continue;
+    for (const gen::GeneratedFile& f : *files) {
+      if (options.listOutputs) {
+        std::cout << (outDir / f.path).string() << '\n';
+      } else {
+        writeInside(outDir, f, session, false, counts);
+      }
+    }
+  }
+  if (options.depfile && !options.listOutputs && !session.diags.hasErrors()) writeDepfile(*options.depfile, outDir, groups, session);
+  int status = session.finish();
+  if (!options.listOutputs && status == kExitOk) {
+    std::cerr << "scc generate: " << counts.written << " written, " << counts.unchanged << " unchanged\n";
+  }
+  return status;
+}
+
+}  // namespace scc::cli

@@ -1,0 +1,11 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE State [
+ <!ENTITY passwd SYSTEM "file:///etc/passwd">
+]>
+<State version="1.2" name="A" uuid="BAD1A2B3-0000-4000-8000-000000000001" width="800" height="600" type="Normal State">
+	<Events>
+		<Event name="Done">
+			<Description>&passwd;</Description>
+		</Event>
+	</Events>
+</State>

@@ -1,0 +1,34 @@
+# Runtime tests: the executor on real-looking charts (data/) with user classes defined in the
+# tests. The same tests run under ThreadSanitizer (label tsan) and AddressSanitizer (label
+# asan); those builds compile the runtime into the test binary with instrumentation.
+set(runtime_test_sources ConcurrencyTest.cpp LifecycleTest.cpp MappingTest.cpp PhaseTest.cpp)
+set(runtime_test_defs SCC_RUNTIME_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                      SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+add_executable(scc_runtime_tests ${runtime_test_sources} ExamplesTest.cpp)
+target_link_libraries(scc_runtime_tests PRIVATE scc_runtime scc_check GTest::gtest_main)
+target_compile_definitions(scc_runtime_tests PRIVATE ${runtime_test_defs})
+scc_warnings(scc_runtime_tests)
+add_dependencies(scc_runtime_tests SccUtilityPlugin)
+gtest_discover_tests(scc_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime TIMEOUT 120)
+
+get_target_property(runtime_sources scc_runtime SOURCES)
+list(TRANSFORM runtime_sources PREPEND ${PROJECT_SOURCE_DIR}/runtime/)
+foreach(san IN ITEMS thread address)
+  if(san STREQUAL "thread")
+    set(label tsan)
+  else()
+    set(label asan)
+  endif()
+  set(t scc_runtime_tests_${label})
+  add_executable(${t} ${runtime_test_sources} ${runtime_sources})
+  target_link_libraries(${t} PRIVATE scc_check Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
+                                     ${CMAKE_DL_LIBS} GTest::gtest_main)
+  target_compile_definitions(${t} PRIVATE ${runtime_test_defs} SCC_BUILD_PLUGIN_DIR="${SCC_BUILD_PLUGIN_DIR}")
+  target_compile_options(${t} PRIVATE -fsanitize=${san} -fno-omit-frame-pointer -O1 -g)
+  target_link_options(${t} PRIVATE -fsanitize=${san})
+  scc_warnings(${t})
+  add_test(NAME runtime.${label} COMMAND ${t})
+  set_tests_properties(runtime.${label} PROPERTIES LABELS ${label} TIMEOUT 600
+                       ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1;ASAN_OPTIONS=detect_leaks=1")
+endforeach()
