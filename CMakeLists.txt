@@ -39,6 +39,13 @@ set(SCC_SOURCE_PACKAGES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/packages")
 add_subdirectory(schemas)
 add_subdirectory(scc)
 add_subdirectory(runtime)
+
+# scc_add_statechart_group() in this build tree: the scc built here and its runtime.
+add_library(scc::runtime ALIAS scc_runtime)
+set(SCC_EXECUTABLE $<TARGET_FILE:scc>)
+set(SCC_EXECUTABLE_DEPENDS scc)
+include(SccStatechartGroup)
+
 add_subdirectory(examples)
 
 if(SCC_BUILD_TESTS)
@@ -48,10 +55,26 @@ endif()
 if(SCC_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+# libFuzzer targets (clang only; build them explicitly, see tests/fuzz/README.md).
+if(SCC_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 install(DIRECTORY packages/ DESTINATION ${CMAKE_INSTALL_DATADIR}/scc/packages
         PATTERN "*.cpp" EXCLUDE PATTERN "CMakeLists.txt" EXCLUDE)
+install(DIRECTORY templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/scc/templates)
 install(DIRECTORY man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
 install(DIRECTORY man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man5 FILES_MATCHING PATTERN "*.5")
+
+# find_package(scc CONFIG): headers, the exported libraries and scc_add_statechart_group().
+install(DIRECTORY scc runtime DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/scc FILES_MATCHING PATTERN "*.h" PATTERN "*.def")
+install(EXPORT sccTargets NAMESPACE scc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scc)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/sccConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sccConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scc PATH_VARS CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sccConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sccConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/sccConfigVersion.cmake
+              cmake/SccStatechartGroup.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scc)
+
 # Plugins of the packages scc ships.
 add_subdirectory(packages/SccUtility/source/SccUtility/statecharts/SccUtility)

@@ -1,9 +1,9 @@
 
 scc_library(scc_runtime
-  SOURCES Condition.cpp Conversions.cpp Instance.cpp PluginLoader.cpp Program.cpp ProgramBuilder.cpp Statechart.cpp
+  SOURCES Condition.cpp Conversions.cpp GeneratedAccess.cpp Instance.cpp PluginLoader.cpp Program.cpp ProgramBuilder.cpp Statechart.cpp
           StatechartContext.cpp StateRegistry.cpp TimerService.cpp Trace.cpp Types.cpp UserState.cpp WorkerPool.cpp
   PUBLIC_DEPS scc_resolve Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 set(SCC_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/scc/plugins CACHE INTERNAL "")
-target_compile_definitions(scc_runtime PRIVATE SCC_BUILD_PLUGIN_DIR="${SCC_BUILD_PLUGIN_DIR}")
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/runtime FILES_MATCHING PATTERN "*.h")
+target_compile_definitions(scc_runtime PRIVATE SCC_BUILD_PLUGIN_DIR="${SCC_BUILD_PLUGIN_DIR}"
+                                               SCC_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_LIBDIR}/scc/plugins")

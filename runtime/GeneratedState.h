@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "runtime/Condition.h"
+#include "runtime/GeneratedAccess.h"
 #include "runtime/StatechartContext.h"
 #include "runtime/Types.h"
 #include "runtime/UserState.h"

@@ -64,6 +64,10 @@ public:
   std::unique_ptr<Level> level;  // states with substates
   std::mutex paramMutex;         // taken around parameter access when the state has a run()
   bool userEntered = false;      // onEnter was called this visit, so onExit/onBreak are due
+  // Remote visits (RemoteStates): this instance stands for a state running in another process.
+  std::atomic<bool> remote{false};
+  std::atomic<bool> remoteDone{false};
+  std::uint64_t remoteHandle = 0;
   std::mutex conditionMutex;                    // guards conditionHandles (run() may install)
   std::vector<std::uint64_t> conditionHandles;  // conditions installed for this visit
   std::chrono::steady_clock::time_point enteredAt;

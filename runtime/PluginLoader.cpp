@@ -16,9 +16,12 @@ std::vector<fs::path> pluginSearchPath(const std::vector<fs::path>& extra) {
   std::vector<fs::path> out = extra;
   for (const auto& p : splitPathList(std::getenv("SCC_PLUGIN_PATH"))) out.push_back(p);
   std::error_code ec;
-  fs::path installed = executableDir() / ".." / "lib" / "scc" / "plugins";
-  if (fs::is_directory(installed, ec)) out.push_back(fs::weakly_canonical(installed, ec));
-  out.emplace_back(SCC_BUILD_PLUGIN_DIR);
+  fs::path installed = executableDir() / ".." / SCC_INSTALL_PLUGIN_DIR;
+  if (fs::is_directory(installed, ec)) {
+    out.push_back(fs::weakly_canonical(installed, ec));
+  } else {
+    out.emplace_back(SCC_BUILD_PLUGIN_DIR);  // scc runs from its build tree
+  }
   return out;
 }
 

@@ -13,6 +13,12 @@ const StateClass* StateRegistry::find(const std::string& group, const std::strin
   return it == classes_.end() ? nullptr : &it->second;
 }
 
+bool StateRegistry::hasGroup(const std::string& group) const {
+  std::lock_guard lock(mutex_);
+  auto it = classes_.lower_bound({group, std::string()});
+  return it != classes_.end() && it->first.first == group;
+}
+
 std::size_t StateRegistry::size() const {
   std::lock_guard lock(mutex_);
   return classes_.size();

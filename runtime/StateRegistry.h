@@ -27,6 +27,8 @@ public:
   void addClass(const std::string& group, const std::string& state, StateClass cls);
   [[nodiscard]] const StateClass* find(const std::string& group, const std::string& state) const;
   [[nodiscard]] std::size_t size() const;
+  // True if some class of this group is registered.
+  [[nodiscard]] bool hasGroup(const std::string& group) const;
 
 private:
   mutable std::mutex mutex_;

@@ -47,7 +47,8 @@ private:
 // Locks an instance's parameters when a run() thread may touch them.
 class ParamGuard {
 public:
-  explicit ParamGuard(Instance& i) : mutex_(i.spec.hasRun ? &i.paramMutex : nullptr) {
+  explicit ParamGuard(Instance& i)
+      : mutex_(i.spec.hasRun || i.remote.load(std::memory_order_relaxed) ? &i.paramMutex : nullptr) {
     if (mutex_ != nullptr) mutex_->lock();
   }
   ~ParamGuard() {
@@ -302,6 +303,9 @@ void Statechart::processTop(Event& e) {
   result.endState = e.endState != kNone ? r.spec.substates[e.endState].name : result.event;
   result.outcome = e.id == kFailure ? RunResult::Outcome::Failed : RunResult::Outcome::Finished;
   result.reason = e.reason;
+  if (result.reason.empty() && e.id == kFailure) {
+    result.reason = "'" + r.path + "' reached its end state '" + result.endState + "', whose event is Failure";
+  }
   for (std::size_t k = 0; k < r.spec.outputs.size(); ++k) {
     if (r.outputs.values[k].isSet()) result.outputs.emplace_back(r.spec.outputs.params[k].name, r.outputs.values[k]);
   }
@@ -333,6 +337,12 @@ void Statechart::takeTransition(Instance& parent, Instance& source, const Transi
   leave(source, false);
   std::string error;
   const SubstateSpec& target = parent.spec.substates[t.to];
+  if (target.kind == SubstateKind::Dynamic) {
+    resetParameters(source);
+    parent.activeChild = kNone;
+    fail(parent, parent.generation.load(std::memory_order_relaxed), dynamicUnsupported(parent, target));
+    return;
+  }
   Instance* next = target.kind == SubstateKind::End ? nullptr : &parent.child(t.to);
   {
     ParamGuard parentGuard(parent);
@@ -363,6 +373,46 @@ void Statechart::takeTransition(Instance& parent, Instance& source, const Transi
   resetParameters(source);  // after the copies: a self-transition maps the source's outputs
   parent.activeChild = t.to;
   enter(*next, error);
+}
+
+void Statechart::enterRemote(Instance& i, std::uint64_t g) {
+  const StateSpec& spec = i.spec;
+  RemoteStates::Parameters inputs;
+  for (std::size_t k = 0; k < spec.inputs.size(); ++k) {
+    if (i.inputs.values[k].isSet()) inputs.emplace_back(spec.inputs.params[k].name, i.inputs.values[k]);
+  }
+  i.remote.store(true, std::memory_order_relaxed);
+  i.remoteDone.store(false, std::memory_order_relaxed);
+  i.remoteHandle = remote_->enter(spec.group->name, spec.name, inputs,
+                                  [this, &i, g](const std::string& event, RemoteStates::Parameters outputs,
+                                                const std::string& reason) { remoteFinished(i, g, event, std::move(outputs), reason); });
+}
+
+void Statechart::remoteFinished(Instance& i, std::uint64_t g, const std::string& event,
+                                RemoteStates::Parameters outputs, const std::string& reason) {
+  Event e;
+  e.source = &i;
+  e.generation = g;
+  e.reason = reason;
+  {
+    std::lock_guard lock(i.paramMutex);
+    if (!i.isVisit(g)) return;  // left meanwhile: nothing to report
+    i.remoteDone.store(true, std::memory_order_relaxed);
+    const ParamTable& table = i.spec.outputs;
+    for (auto& [name, value] : outputs) {
+      std::uint32_t slot = table.find(name);
+      if (slot != kNone && value.type() == table.params[slot].type) i.outputs.values[slot] = std::move(value);
+    }
+  }
+  auto id = program_->findEvent(event);
+  e.id = id ? *id : kFailure;
+  if (!id) e.reason = "remote state '" + i.path + "' ended with event '" + event + "', which this statechart does not know";
+  post(std::move(e));
+}
+
+std::string Statechart::dynamicUnsupported(const Instance& parent, const SubstateSpec& sub) const {
+  return "state '" + parent.path + "': DynamicRemoteState '" + sub.name +
+         "' cannot be entered in a single-process run; it needs the distributed runtime";
 }
 
 // --- entering and leaving -------------------------------------------------------------------------
@@ -404,6 +454,10 @@ void Statechart::enter(Instance& i, const std::string& copyError) {
   if (trace_ != nullptr) trace_->stateEntered(i);
   if (!error.empty()) {
     fail(i, g, std::move(error));
+    return;
+  }
+  if (remote_ != nullptr && i.parent != nullptr && remote_->isRemote(spec.group->name)) {
+    enterRemote(i, g);
     return;
   }
   if (spec.factory != nullptr && !i.user) {
@@ -483,12 +537,6 @@ void Statechart::enterChildren(Instance& i) {
   {
     LevelLock lock(level);
     if (spec.start == kNone) return;
-    Instance& first = i.child(spec.start);
-    std::string error;
-    {
-      ParamGuard guard(i);
-      copy(spec.startCopies, i, nullptr, nullptr, first.nextInputs, error);
-    }
     const SubstateSpec& sub = spec.substates[spec.start];
     if (sub.kind == SubstateKind::End) {
       // The start state is an end state: this state ends at once.
@@ -499,6 +547,16 @@ void Statechart::enterChildren(Instance& i) {
       up.endState = spec.start;
       post(std::move(up));
       return;
+    }
+    if (sub.kind == SubstateKind::Dynamic) {
+      fail(i, i.generation.load(std::memory_order_relaxed), dynamicUnsupported(i, sub));
+      return;
+    }
+    Instance& first = i.child(spec.start);
+    std::string error;
+    {
+      ParamGuard guard(i);
+      copy(spec.startCopies, i, nullptr, nullptr, first.nextInputs, error);
     }
     i.activeChild = spec.start;
     enter(first, error);
@@ -536,6 +594,13 @@ void Statechart::leave(Instance& i, bool broken) {
     }
   }
   i.active.store(false, std::memory_order_release);  // run() sees isRunningTaskStopped()
+  if (i.remote.load(std::memory_order_relaxed)) {
+    // A remote visit that has not reported yet is broken there (its onBreak runs remotely).
+    if (!i.remoteDone.load(std::memory_order_relaxed)) remote_->breakVisit(i.remoteHandle);
+    i.remote.store(false, std::memory_order_relaxed);
+    if (trace_ != nullptr) trace_->stateLeft(i, broken, millisSince(i.enteredAt));
+    return;
+  }
   {
     std::lock_guard lock(i.conditionMutex);
     for (std::uint64_t handle : i.conditionHandles) conditions_->remove(handle);

@@ -20,6 +20,7 @@
 #include "runtime/Event.h"
 #include "runtime/Instance.h"
 #include "runtime/Program.h"
+#include "runtime/RemoteStates.h"
 #include "runtime/StatechartContext.h"
 #include "runtime/TimerService.h"
 #include "runtime/WorkerPool.h"
@@ -66,6 +67,8 @@ public:
   void setTrace(Trace* trace) { trace_ = trace; }
   void setDatafieldSource(const DatafieldSource* source) { datafields_ = source; }
   void setConditionService(ConditionService* service) { conditions_ = service; }
+  // States of groups that run in other processes are entered through this (see RemoteStates.h).
+  void setRemoteStates(RemoteStates* remote) { remote_ = remote; }
 
   // Enters the top state. Inputs not given take their defaults for the profile; a required
   // input that has neither makes the top state fail.
@@ -112,6 +115,10 @@ private:
   bool copy(const std::vector<Copy>& copies, Instance& parent, Instance* source, const Event* e,
             ParamValues& target, std::string& error);
   void startRun(Instance& i, std::uint64_t generation);
+  void enterRemote(Instance& i, std::uint64_t generation);
+  void remoteFinished(Instance& i, std::uint64_t generation, const std::string& event,
+                      std::vector<std::pair<std::string, Value>> outputs, const std::string& reason);
+  [[nodiscard]] std::string dynamicUnsupported(const Instance& parent, const SubstateSpec& sub) const;
   // Installs a condition for a visit of `i`; returns why it could not be installed ("" if it was).
   std::string addCondition(Instance& i, std::uint64_t generation, const ConditionSpec& spec);
   void drop(Level& level, const Event& e, const char* why);
@@ -125,6 +132,7 @@ private:
   Trace* trace_ = nullptr;
   const DatafieldSource* datafields_ = nullptr;
   ConditionService* conditions_ = nullptr;
+  RemoteStates* remote_ = nullptr;
 
   mutable std::mutex resultMutex_;
   std::condition_variable resultChanged_;

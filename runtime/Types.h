@@ -121,7 +121,11 @@ void fromValue(const Value& v, std::vector<T>& out) {
   if (list == nullptr) throwTypeError(v, model::TypeKind::List);
   out.clear();
   out.reserve(list->items.size());
-  for (const Value& item : list->items) fromValue(item, out.emplace_back());
+  for (const Value& item : list->items) {
+    T element{};  // not emplace_back(): std::vector<bool> has no bool& elements
+    fromValue(item, element);
+    out.push_back(std::move(element));
+  }
 }
 template <typename T>
 void fromValue(const Value& v, std::map<std::string, T>& out) {

@@ -41,10 +41,14 @@ public:
   const model::State* targetState(const model::Group& group, const model::Substate& sub);
   // The profiles to check defaults for: --profile, or every profile of the tree.
   [[nodiscard]] const std::vector<std::string>& profilesToCheck() const { return profiles_; }
+  // For each of profilesToCheck(), in the same order: the profile, its parent, ..., Root (just
+  // the profile if the tree does not know it). Computed once.
+  [[nodiscard]] const std::vector<std::vector<std::string>>& lineagesToCheck() const { return lineages_; }
 
 private:
   std::map<const model::Substate*, resolve::ResolvedSubstate> cache_;
   std::vector<std::string> profiles_;
+  std::vector<std::vector<std::string>> lineages_;
 };
 
 // "int", "Map(float)", or the text as written when the type is unknown.

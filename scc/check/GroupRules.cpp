@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <set>
 
 #include "scc/check/CheckContext.h"
@@ -30,9 +29,16 @@ std::vector<std::string> unlistedXmlFilesIn(const model::Group& group) {
   return out;
 }
 
+// 8-4-4-4-12 upper-case hexadecimal digits, the whole string.
 bool wellFormedUuid(std::string_view uuid) {
-  static const std::regex kUuid("[0-9A-F]{8}-[0-9A-F]{4}-[0-9A-F]{4}-[0-9A-F]{4}-[0-9A-F]{12}");
-  return std::regex_match(uuid.begin(), uuid.end(), kUuid);
+  constexpr std::string_view kShape = "XXXXXXXX-XXXX-XXXX-XXXX-XXXXXXXXXXXX";
+  if (uuid.size() != kShape.size()) return false;
+  for (std::size_t i = 0; i < kShape.size(); ++i) {
+    char c = uuid[i];
+    bool ok = kShape[i] == '-' ? c == '-' : (c >= '0' && c <= '9') || (c >= 'A' && c <= 'F');
+    if (!ok) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -56,7 +62,8 @@ void checkGroupFiles(CheckContext& ctx, const model::Group& group) {
     if (!staysInside(e.filename)) continue;
     // Only a file that is not there is missing; one that cannot be read (a symlink loop) was
     // reported with the reason when it was read.
-    if (isMissing(group.dir / e.filename)) {
+    // A file the workspace read is there (and is not looked up again).
+    if (e.file == kNoFile && isMissing(group.dir / e.filename)) {
       if (!listedPresent) {
         present = unlistedXmlFilesIn(group);
         listedPresent = true;
@@ -125,9 +132,10 @@ void checkUuids(CheckContext& ctx, const std::vector<const model::Group*>& group
     for (const model::StateEntry& e : g->states) {
       if (!e.state) continue;
       const model::State& s = *e.state;
-      SourceLoc at = ctx.attr(s.loc, "uuid");
+      // Looked up only for a diagnostic: it needs the file's line table.
+      auto at = [&] { return ctx.attr(s.loc, "uuid"); };
       if (!wellFormedUuid(s.uuid)) {
-        ctx.report(Rule::UuidMalformed, at,
+        ctx.report(Rule::UuidMalformed, at(),
                    "uuid '" + s.uuid + "' of state '" + s.name +
                        "' is not 8-4-4-4-12 upper-case hexadecimal (like 5CC0A17E-0000-4000-8000-000000000001)");
         continue;
@@ -135,7 +143,7 @@ void checkUuids(CheckContext& ctx, const std::vector<const model::Group*>& group
       for (const resolve::StateRef& other : ctx.ws.statesWithUuid(s.uuid)) {
         const model::State* o = other.state();
         if (o == &s || o == nullptr || reported.contains(o)) continue;
-        ctx.report(Rule::UuidDuplicate, at,
+        ctx.report(Rule::UuidDuplicate, at(),
                    "state '" + s.name + "' of group '" + g->name + "' has the same uuid as state '" + o->name +
                        "' of group '" + other.group->name + "'; every state needs its own uuid")
             .note(ctx.attr(o->loc, "uuid"), "the other state is here");

@@ -10,8 +10,13 @@ namespace {
 // One way into a substate: the StartState or a transition, with its mappings.
 struct WayIn {
   SourceLoc loc;
-  std::string label;
+  const model::Transition* transition;  // null: the StartState
   const model::ParameterMappingList* mappings;
+
+  [[nodiscard]] std::string label() const {
+    if (transition == nullptr) return "the StartState";
+    return "the transition from '" + transition->from + "' on '" + transition->eventName + "'";
+  }
 };
 
 bool maps(const model::ParameterMappingList& list, std::string_view input) {
@@ -23,9 +28,10 @@ std::vector<std::string> profilesWithoutDefault(const CheckContext& ctx, const m
   std::vector<std::string> out;
   bool general = std::any_of(p.defaults.begin(), p.defaults.end(), [](const auto& d) { return !d.profile; });
   if (general) return out;
-  for (const std::string& profile : ctx.profilesToCheck()) {
-    std::vector<std::string> lineage = ctx.ws.profiles().lineage(profile);
-    if (lineage.empty()) lineage.push_back(profile);
+  const std::vector<std::string>& profiles = ctx.profilesToCheck();
+  for (std::size_t i = 0; i < profiles.size(); ++i) {
+    const std::string& profile = profiles[i];
+    const std::vector<std::string>& lineage = ctx.lineagesToCheck()[i];
     bool covered = std::any_of(p.defaults.begin(), p.defaults.end(), [&](const model::DefaultValue& d) {
       return std::find(lineage.begin(), lineage.end(), *d.profile) != lineage.end();
     });
@@ -52,10 +58,10 @@ void checkRequiredInputs(CheckContext& ctx, const StateUnderCheck& s) {
   for (const model::Substate& sub : state.substates) {
     std::vector<WayIn> ways;
     if (state.startState && state.startState->substateName == sub.name) {
-      ways.push_back({state.startState->loc, "the StartState", &state.startState->mappings});
+      ways.push_back({state.startState->loc, nullptr, &state.startState->mappings});
     }
     for (const model::Transition& t : state.transitions) {
-      if (t.to == sub.name) ways.push_back({t.loc, "the transition from '" + t.from + "' on '" + t.eventName + "'", &t.mappings});
+      if (t.to == sub.name) ways.push_back({t.loc, &t, &t.mappings});
     }
     if (sub.kind == model::SubstateKind::DynamicRemote) {
       for (const WayIn& way : ways) {
@@ -66,7 +72,7 @@ void checkRequiredInputs(CheckContext& ctx, const StateUnderCheck& s) {
         }
         if (missing.empty()) continue;
         ctx.report(Rule::DynamicRemoteInputs, way.loc,
-                   "DynamicRemoteState '" + sub.name + "' is entered by " + way.label + " without " +
+                   "DynamicRemoteState '" + sub.name + "' is entered by " + way.label() + " without " +
                        (missing.size() == 1 ? "a mapping for " : "mappings for ") + quotedList(missing))
             .note("a DynamicRemoteState needs the string inputs 'proxyName' and 'stateName' to choose its state");
       }
@@ -76,6 +82,10 @@ void checkRequiredInputs(CheckContext& ctx, const StateUnderCheck& s) {
     if (target == nullptr) continue;
     for (const model::Parameter& input : target->inputs) {
       if (input.isOptional()) continue;
+      // Only an input that some way in leaves unmapped needs its defaults looked at.
+      bool mappedEverywhere =
+          std::all_of(ways.begin(), ways.end(), [&](const WayIn& way) { return maps(*way.mappings, input.name); });
+      if (mappedEverywhere) continue;
       std::vector<std::string> missing = profilesWithoutDefault(ctx, input);
       if (missing.empty()) continue;
       for (const WayIn& way : ways) {
@@ -83,7 +93,7 @@ void checkRequiredInputs(CheckContext& ctx, const StateUnderCheck& s) {
         std::string why = input.defaults.empty() ? "has no default" : "has no default for " + profileList(missing);
         ctx.report(Rule::InputUnmapped, way.loc,
                    "required input '" + input.name + "' of substate '" + sub.name + "' (state '" + target->name +
-                       "') is not mapped by " + way.label + " and " + why)
+                       "') is not mapped by " + way.label() + " and " + why)
             .note(ctx.attr(input.loc, "name"), "'" + input.name + "' is declared here; map it, give it a default, "
                                                "or make it optional=\"yes\"");
       }

@@ -20,13 +20,13 @@ std::vector<std::string> knownTypeNames() {
 }
 
 void checkDefaults(CheckContext& ctx, const model::State& state, const model::Parameter& p, const model::Type& type) {
-  std::map<std::string, const model::DefaultValue*> byProfile;
+  std::map<std::string_view, const model::DefaultValue*> byProfile;
   for (const model::DefaultValue& d : p.defaults) {
-    std::string profile = d.profile.value_or("");
+    std::string_view profile = d.profile ? std::string_view(*d.profile) : std::string_view();
     if (auto [it, inserted] = byProfile.emplace(profile, &d); !inserted) {
       ctx.report(Rule::DefaultProfileDuplicate, ctx.attr(d.loc, "profile"),
                  "parameter '" + p.name + "' has a second default for " +
-                     (profile.empty() ? std::string("all profiles") : "profile '" + profile + "'"))
+                     (profile.empty() ? std::string("all profiles") : "profile '" + std::string(profile) + "'"))
           .note(it->second->loc, "the first one is here");
     }
     if (d.profile && ctx.ws.profiles().find(*d.profile) == nullptr) {
@@ -36,6 +36,9 @@ void checkDefaults(CheckContext& ctx, const model::State& state, const model::Pa
                      didYouMean(*d.profile, ctx.ws.profiles().names()));
     }
     if (!type.valid()) continue;
+    // Most defaults are well-formed: the fast check proves that without decoding; the decoder
+    // sees the rest and gives the verdict and the message.
+    if (io::knownValidArmarXValue(d.value, type)) continue;
     auto value = io::parseArmarXValue(d.value, type);
     if (!value) {
       ctx.report(Rule::DefaultInvalid, ctx.attrOffset(d.loc, "value", value.error().offset),
@@ -62,7 +65,7 @@ void checkParameterList(CheckContext& ctx, const model::State& state, const std:
           .note("types are the ArmarX ids (::armarx::IntVariantData, ...) or short names (int, Map(float), "
                 "List(Vector3), ...); see scc-format(5)");
     }
-    checkDefaults(ctx, state, p, type);
+    if (!ctx.options.generatedCodeOnly) checkDefaults(ctx, state, p, type);
   }
 }
 

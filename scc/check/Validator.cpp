@@ -14,6 +14,11 @@ CheckContext::CheckContext(const resolve::Workspace& w, const ValidateOptions& o
   } else {
     profiles_ = ws.profiles().names();
   }
+  lineages_.reserve(profiles_.size());
+  for (const std::string& profile : profiles_) {
+    std::vector<std::string>& lineage = lineages_.emplace_back(ws.profiles().lineage(profile));
+    if (lineage.empty()) lineage.push_back(profile);
+  }
 }
 
 SourceLoc CheckContext::attrOffset(SourceLoc element, std::string_view name, std::size_t offset) const {
@@ -57,6 +62,15 @@ void validate(const resolve::Workspace& ws, const std::vector<const model::Group
     ctx.report(Rule::ProfileUnknown, SourceLoc{},
                "--profile '" + *options.profile + "' is not defined by any profiles file on the package path" +
                    didYouMean(*options.profile, ws.profiles().names()));
+    return;
+  }
+  if (options.generatedCodeOnly) {
+    for (const model::Group* g : groups) {
+      checkGroupFiles(ctx, *g);
+      for (const model::StateEntry& e : g->states) {
+        if (e.state) checkParameters(ctx, StateUnderCheck{*g, e, *e.state});
+      }
+    }
     return;
   }
   std::vector<const model::Group*> closure = resolve::dependencyClosure(ws, groups);

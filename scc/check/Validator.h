@@ -13,6 +13,10 @@ namespace scc::check {
 struct ValidateOptions {
   // Check defaults and required inputs for this profile only (default: every profile).
   std::optional<std::string> profile;
+  // Only what generated code depends on (scc generate): the group's files and names, parameter
+  // names and types, events; not defaults, mappings or transitions, and not the groups
+  // reached through RemoteStates (their code is not generated here).
+  bool generatedCodeOnly = false;
 };
 
 // Validates `groups` and every group they depend on through RemoteStates.

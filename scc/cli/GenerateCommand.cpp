@@ -1,6 +1,7 @@
 // scc generate: typed C++ wrappers, user-code skeletons and the plugin entry of groups.
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "scc/check/Validator.h"
 #include "scc/cli/Commands.h"
@@ -88,12 +89,17 @@ int runGenerate(const GenerateOptions& options) {
   session.setUpPackagePath(options.paths, roots);
   session.workspace.load();
   std::vector<const model::Group*> groups;
+  std::map<fs::path, const model::Group*> byFile;  // one canonical path per group, not per argument
+  for (const auto& g : session.workspace.groups()) byFile.emplace(fs::weakly_canonical(g->file), g.get());
   for (const std::string& f : options.groupFiles) {
-    auto found = session.workspace.groupsUnder(f);
-    if (found.empty()) return session.finish() == kExitOk ? kExitUsage : kExitDiagnostics;
-    groups.push_back(found.front());
+    auto it = byFile.find(fs::weakly_canonical(f));
+    if (it == byFile.end()) return session.finish() == kExitOk ? kExitUsage : kExitDiagnostics;
+    groups.push_back(it->second);
   }
-  check::validate(session.workspace, groups, {});
+  // Only what the generated code depends on: scc validate (and scc run) check the rest.
+  check::ValidateOptions checks;
+  checks.generatedCodeOnly = true;
+  check::validate(session.workspace, groups, checks);
   if (session.diags.hasErrors()) return session.finish();
 
   if (options.listInputs) {

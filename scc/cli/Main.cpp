@@ -15,7 +15,7 @@ void addPackagePath(CLI::App& app, PackagePathOptions& o) {
                  "Folder searched (recursively) for statechart groups; repeatable, searched in order before "
                  "SCC_PACKAGE_PATH and scc's own packages")
       ->type_name("DIR")
-      ->expected(1);
+      ->allow_extra_args(false);
   app.add_flag("--no-default-package-path", o.noDefaultPackagePath,
                "Do not search the packages scc ships (SccUtility, ...)");
 }
@@ -63,17 +63,17 @@ int main(int argc, char** argv) {
   cmdRun->add_flag("--single-process", run.singleProcess, "Run every group in this process (the only mode in this version)");
   cmdRun->add_option("--input,-i", run.inputs, "Input of the top state, as JSON (5, \"text\", {\"x\":1,...}, [..]); repeatable")
       ->type_name("NAME=JSON")
-      ->expected(1);
+      ->allow_extra_args(false);
   cmdRun->add_option("--trace", run.trace, "Write every event, state entry/exit and transition as JSON lines")
       ->type_name("FILE.jsonl");
   cmdRun->add_option("--result", run.result, "Write the end state, outputs and duration as JSON")->type_name("FILE.json");
   cmdRun->add_option("--timeout-ms", run.timeoutMs, "Stop the run (onBreak) after N milliseconds; exit 3")
       ->type_name("N")
       ->check(CLI::PositiveNumber);
-  cmdRun->add_option("--plugin", run.plugins, "Load this group plugin (lib<Group>Plugin.so); repeatable")->type_name("FILE")->expected(1);
+  cmdRun->add_option("--plugin", run.plugins, "Load this group plugin (lib<Group>Plugin.so); repeatable")->type_name("FILE")->allow_extra_args(false);
   cmdRun->add_option("--plugin-path", run.pluginPaths, "Folder searched for group plugins; repeatable")
       ->type_name("DIR")
-      ->expected(1);
+      ->allow_extra_args(false);
   cmdRun->add_option("GROUPFILE", run.groupFile, "The group file (*.scgxml)")->required();
   cmdRun->add_option("STATE", run.state, "The state to run")->required();
 

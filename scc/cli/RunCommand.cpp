@@ -66,7 +66,7 @@ bool loadPlugins(const RunOptions& options, const std::vector<const model::Group
   for (const model::Group* g : groups) {
     auto found = runtime::findPlugin(g->name, g->dir, searchPath);
     if (!found) {
-      if (hasUserCode(g->dir)) {
+      if (hasUserCode(g->dir) && !registry.hasGroup(g->name)) {
         std::cerr << "scc run: warning: group '" << g->name << "' has C++ user code but no plugin "
                   << runtime::pluginFileName(g->name) << " was found (searched --plugin-path, SCC_PLUGIN_PATH, "
                   << "scc's plugins and " << g->dir.string() << "); its states run with empty phases\n";
@@ -118,7 +118,10 @@ void printResult(const RunResult& r, const std::string& top) {
     std::cout << "end state: " << r.endState << '\n';
     std::cout << "event: " << r.event << '\n';
   } else {
-    std::cerr << "scc run: " << top << " " << outcomeName(r.outcome) << ": " << r.reason << '\n';
+    const char* what = r.outcome == RunResult::Outcome::Failed     ? "failed"
+                       : r.outcome == RunResult::Outcome::TimedOut ? "timed out (its states were broken: onBreak ran)"
+                                                                   : "was stopped (its states were broken: onBreak ran)";
+    std::cerr << "scc run: " << top << " " << what << ": " << r.reason << '\n';
   }
   for (const auto& [name, value] : r.outputs) std::cout << "output " << name << " = " << io::encodePlainValue(value) << '\n';
   std::cout << "duration: " << r.durationMs << " ms\n";

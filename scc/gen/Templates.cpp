@@ -37,6 +37,14 @@ std::unique_ptr<TemplateSet> TemplateSet::load(const fs::path& dir, SourceManage
     }
     set->impl_->templates.emplace(item.path().stem().string(), std::move(t));
   }
+  for (const char* required : {"state.generated.h", "context.generated.h", "plugin.generated.cpp", "skeleton.h",
+                               "skeleton.cpp", "clang-format"}) {
+    if (!set->has(required)) {
+      diags.report(Rule::IoUnreadable, SourceLoc{sources.addPath((dir / (std::string(required) + ".mustache")).string()), 0, 0, 0},
+                   "template missing: scc generate needs it");
+      ok = false;
+    }
+  }
   return ok ? std::move(set) : nullptr;
 }
 

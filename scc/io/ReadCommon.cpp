@@ -3,10 +3,16 @@
 
 #include "scc/io/XmlReader.h"
 #include "scc/io/internal/Read.h"
+#include "scc/io/internal/Schemas.h"
 #include "scc/io/internal/Xml.h"
 #include "scc/support/Files.h"
 
 namespace scc::io {
+
+void prepareReaders() {
+  detail::initLibxml();
+  detail::compileSchemas();
+}
 
 std::optional<FileId> loadFile(const std::filesystem::path& path, SourceManager& sources, DiagnosticEngine& diags,
                                SourceLoc from) {

@@ -236,6 +236,16 @@ Expected<json> parseJson(std::string_view text) {
     std::size_t colon = what.find(": ");
     std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
     return Error{"invalid JSON: " + (colon != std::string::npos ? what.substr(colon + 2) : what), offset};
+  } catch (const json::out_of_range& e) {
+    // A number beyond a double ("1e400") is no parse_error for nlohmann-json but out_of_range
+    // 406: "[json.exception.out_of_range.406] number overflow parsing '1e400'".
+    std::string what = e.what();
+    std::size_t open = what.find('\'');
+    std::size_t close = what.rfind('\'');
+    std::string number = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
+    std::size_t offset = number.empty() ? std::string_view::npos : text.find(number);
+    return Error{"invalid JSON: the number " + number + " is out of range (beyond a double)",
+                 offset != std::string_view::npos ? offset : 0};
   }
 }
 

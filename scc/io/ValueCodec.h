@@ -17,6 +17,11 @@ namespace scc::io {
 
 // Parses the ArmarX encoding and checks it against `type`.
 Expected<model::Value> parseArmarXValue(std::string_view json, const model::Type& type);
+// True if parseArmarXValue(json, type) certainly succeeds, decided without building the value
+// (and without allocating) for the common shapes; false means "not known": ask
+// parseArmarXValue, which gives the verdict and the message. Never true where the decoder
+// would fail (ValueCheck.cpp lists what it leaves to the decoder).
+bool knownValidArmarXValue(std::string_view json, const model::Type& type);
 // Parses either encoding (the ArmarX one is recognised by its "type" key).
 Expected<model::Value> parseAnyValue(std::string_view json, const model::Type& type);
 

@@ -14,6 +14,11 @@
 
 namespace scc::io {
 
+// Initialises libxml2 and compiles the embedded schemas. The readers call it themselves; call
+// it once before reading on several threads at the same time (each reader is then safe to run
+// concurrently on different files).
+void prepareReaders();
+
 // Reads a file from disk into `sources`. On failure reports SCC0001 (at `from` when given, as
 // the place that asked for the file) and returns nullopt.
 std::optional<FileId> loadFile(const std::filesystem::path& path, SourceManager& sources,

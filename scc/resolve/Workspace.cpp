@@ -1,7 +1,14 @@
 #include "scc/resolve/Workspace.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <atomic>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <set>
+#include <system_error>
+#include <thread>
 
 #include "scc/io/XmlReader.h"
 #include "scc/support/Files.h"
@@ -11,16 +18,22 @@ namespace scc::resolve {
 namespace fs = std::filesystem;
 
 fs::path packageRootOf(const fs::path& groupFile) {
-  fs::path dir = groupFile.parent_path();
+  // Decided on the absolute path ("Group.scgxml" given inside its folder has a package too),
+  // returned in the form it was given, so that diagnostics name paths as the user wrote them.
+  std::error_code ec;
+  fs::path dir = fs::absolute(groupFile, ec).lexically_normal().parent_path();
+  fs::path root = dir;
   // .../<Package>/source/<Package>/statecharts/<Group>
   fs::path statecharts = dir.parent_path();
   fs::path inner = statecharts.parent_path();
   fs::path source = inner.parent_path();
   if (statecharts.filename() == "statecharts" && source.filename() == "source" &&
       source.parent_path().filename() == inner.filename()) {
-    return source.parent_path();
+    root = source.parent_path();
   }
-  return dir.empty() ? fs::path(".") : dir;
+  if (groupFile.is_absolute()) return root;
+  fs::path relative = root.lexically_relative(fs::current_path(ec));
+  return relative.empty() ? fs::path(".") : relative;
 }
 
 void Workspace::addSearchRoot(const fs::path& root) {
@@ -85,46 +98,183 @@ void Workspace::load() {
     if (!firstTime(p)) continue;
     if (auto file = io::loadFile(p, sources_, diags_)) io::readProfiles(*file, sources_, diags_, profiles_);
   }
+  std::vector<fs::path> toLoad;
   for (const fs::path& p : groupFiles) {
-    if (firstTime(p)) loadGroup(p);
+    if (firstTime(p)) toLoad.push_back(p);
   }
+  loadGroups(toLoad);
   groupFiles_ = std::move(groupFiles);
 }
 
-void Workspace::loadGroup(const fs::path& path) {
-  auto file = io::loadFile(path, sources_, diags_);
-  std::unique_ptr<model::Group> group = file ? io::readGroup(*file, sources_, diags_) : nullptr;
-  if (!group) {
-    failedGroupNames_.push_back(path.stem().string());
-    return;
-  }
-  loadStates(*group);
-  if (const model::Group* first = findGroup(group->name)) {
-    diags_.report(Rule::GroupDuplicate, sources_.attributeLoc(group->loc, "name"),
-                  "group '" + group->name + "' is defined twice on the package path; group names must be unique")
-        .note(sources_.attributeLoc(first->loc, "name"), "the other definition is here");
-    duplicates_.push_back(std::move(group));
-    return;
-  }
-  const model::Group* g = group.get();
-  byName_.emplace(group->name, g);
-  groups_.push_back(std::move(group));
-  for (const model::StateEntry& e : g->states) {
-    if (e.state) byUuid_.emplace(e.state->uuid, StateRef{g, &e});
-  }
+unsigned Workspace::loadThreads() const {
+  if (loadThreads_ != 0) return loadThreads_;
+  if (const char* e = std::getenv("SCC_EXPERIMENT_THREADS")) return static_cast<unsigned>(std::atoi(e));  // EXPERIMENT
+  return std::clamp(std::thread::hardware_concurrency(), 1U, 8U);
 }
 
-void Workspace::loadStates(model::Group& group) {
+namespace {
+
+// Runs task(i, worker) for every i in [0, count) on up to `threads` threads, the calling one
+// being worker 0. Tasks are handed out in index order. If tasks throw, no further task is
+// started and the exception of the lowest task index is rethrown once every thread stopped.
+template <typename Task>
+void parallelFor(std::size_t count, unsigned threads, const Task& task) {
+  if (count == 0) return;
+  threads = static_cast<unsigned>(std::min<std::size_t>(std::max(threads, 1U), count));
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex errorMutex;
+  std::exception_ptr error;
+  std::size_t errorTask = count;
+  auto work = [&](unsigned worker) {
+    while (!failed.load(std::memory_order_relaxed)) {
+      std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
+      if (i >= count) break;
+      try {
+        task(i, worker);
+      } catch (...) {
+        std::lock_guard lock(errorMutex);
+        if (i < errorTask) {
+          errorTask = i;
+          error = std::current_exception();
+        }
+        failed = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(threads - 1);
+  for (unsigned w = 1; w < threads; ++w) {
+    try {
+      pool.emplace_back(work, w);
+    } catch (const std::system_error&) {
+      break;  // no more threads to be had: the ones there are do the work
+    }
+  }
+  work(0);
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace
+
+// The diagnostics one job reported: a range of its worker's engine.
+struct DiagRange {
+  DiagnosticEngine* engine = nullptr;
+  std::size_t first = 0;
+  std::size_t last = 0;
+};
+
+struct Workspace::StateJob {
+  model::StateEntry* entry = nullptr;
+  fs::path path;
+  bool missing = false;
+  std::optional<FileId> file;
+  std::shared_ptr<model::State> state;
+  DiagRange diags;
+};
+
+struct Workspace::GroupJob {
+  enum class Step { Skip, Outside, Load };
+  struct EntryStep {
+    Step step = Step::Skip;
+    std::size_t job = 0;  // Load: the index in the state jobs
+  };
+  fs::path path;
+  std::unique_ptr<model::Group> group;
+  DiagRange diags;
+  std::vector<EntryStep> steps;  // one per entry of group->states
   std::set<std::string> listed;
-  bool unreadable = false;
+};
+
+// Reading, parsing, schema-validating and building each file is independent of every other
+// file, so it runs on several threads: first all group files, then all the state files they
+// list. Each worker reports into a DiagnosticEngine of its own; the groups are then committed
+// one after the other in the order of `files`, replaying each file's diagnostics where reading
+// them one by one would have reported them, so the workspace and the diagnostics (including
+// their order) are the same for any number of threads.
+void Workspace::loadGroups(const std::vector<fs::path>& files) {
+  if (files.empty()) return;
+  const unsigned threads = loadThreads();
+  io::prepareReaders();
+  std::deque<DiagnosticEngine> threadDiags;
+  for (unsigned i = 0; i < threads; ++i) threadDiags.emplace_back(sources_);
+  auto recording = [&](DiagRange& range, unsigned worker, const auto& work) {
+    DiagnosticEngine& d = threadDiags[worker];
+    range.engine = &d;
+    range.first = d.size();
+    work(d);
+    range.last = d.size();
+  };
+
+  std::vector<GroupJob> groupJobs(files.size());
+  parallelFor(files.size(), threads, [&](std::size_t i, unsigned worker) {
+    GroupJob& job = groupJobs[i];
+    job.path = files[i];
+    recording(job.diags, worker, [&](DiagnosticEngine& d) {
+      if (auto file = io::loadFile(job.path, sources_, d)) job.group = io::readGroup(*file, sources_, d);
+    });
+  });
+
+  std::vector<StateJob> stateJobs;
+  for (GroupJob& job : groupJobs) {
+    if (job.group) planStates(job, stateJobs);
+  }
+  parallelFor(stateJobs.size(), threads, [&](std::size_t i, unsigned worker) {
+    StateJob& job = stateJobs[i];
+    recording(job.diags, worker, [&](DiagnosticEngine& d) {
+      if (isMissing(job.path)) {
+        job.missing = true;  // reported by the check (SCC1001), with suggestions
+        return;
+      }
+      job.file = io::loadFile(job.path, sources_, d, sources_.attributeLoc(job.entry->loc, "filename"));
+      if (job.file) job.state = io::readState(*job.file, sources_, d);
+    });
+  });
+
+  for (GroupJob& job : groupJobs) commitGroup(job, stateJobs);
+}
+
+// Decides for each entry of the group whether its file is read.
+void Workspace::planStates(GroupJob& job, std::vector<StateJob>& stateJobs) {
+  model::Group& group = *job.group;
+  job.steps.reserve(group.states.size());
   for (model::StateEntry& entry : group.states) {
-    fs::path statePath = group.dir / entry.filename;
     // A file listed twice is read once: a second copy of the state would clash with the first
     // (same uuid, same name) and hide the real mistake, the duplicate entry (SCC1007).
-    if (!listed.insert(fs::path(entry.filename).lexically_normal().string()).second) continue;
+    if (!job.listed.insert(fs::path(entry.filename).lexically_normal().string()).second) {
+      job.steps.push_back({GroupJob::Step::Skip});
+      continue;
+    }
     // A group's states live in its folder (FORMAT.md). A path that leaves it is never read: a
     // group file from elsewhere must not make scc read, and quote, any file on the machine.
     if (!staysInside(entry.filename)) {
+      job.steps.push_back({GroupJob::Step::Outside});
+      continue;
+    }
+    job.steps.push_back({GroupJob::Step::Load, stateJobs.size()});
+    StateJob& s = stateJobs.emplace_back();
+    s.entry = &entry;
+    s.path = group.dir / entry.filename;
+  }
+}
+
+void Workspace::commitGroup(GroupJob& job, std::vector<StateJob>& stateJobs) {
+  auto replay = [&](const DiagRange& range) {
+    if (range.engine != nullptr) diags_.takeFrom(*range.engine, range.first, range.last);
+  };
+  replay(job.diags);
+  if (!job.group) {
+    failedGroupNames_.push_back(job.path.stem().string());
+    return;
+  }
+  model::Group& group = *job.group;
+  bool unreadable = false;
+  for (std::size_t k = 0; k < group.states.size(); ++k) {
+    model::StateEntry& entry = group.states[k];
+    const GroupJob::EntryStep& step = job.steps[k];
+    if (step.step == GroupJob::Step::Skip) continue;
+    if (step.step == GroupJob::Step::Outside) {
       unreadable = true;
       diags_
           .report(Rule::GroupStateOutside, sources_.attributeLoc(entry.loc, "filename"),
@@ -134,22 +284,37 @@ void Workspace::loadStates(model::Group& group) {
                 "(FORMAT.md)");
       continue;
     }
-    if (isMissing(statePath)) {
-      unreadable = true;
-      continue;  // reported by the check (SCC1001), with suggestions
-    }
-    auto file = io::loadFile(statePath, sources_, diags_, sources_.attributeLoc(entry.loc, "filename"));
-    if (!file) {
+    StateJob& s = stateJobs[step.job];
+    replay(s.diags);
+    if (s.missing || !s.file) {
       unreadable = true;
       continue;
     }
-    entry.file = *file;
-    entry.state = io::readState(*file, sources_, diags_);
+    entry.file = *s.file;
+    entry.state = std::move(s.state);
     if (!entry.state) unreadable = true;
   }
   if (unreadable) groupsWithUnreadableStates_.push_back(&group);
+  findOrphans(group, job.listed);
 
-  // Unlisted state files beside the group file.
+  std::unique_ptr<model::Group> owned = std::move(job.group);
+  if (const model::Group* first = findGroup(owned->name)) {
+    diags_.report(Rule::GroupDuplicate, sources_.attributeLoc(owned->loc, "name"),
+                  "group '" + owned->name + "' is defined twice on the package path; group names must be unique")
+        .note(sources_.attributeLoc(first->loc, "name"), "the other definition is here");
+    duplicates_.push_back(std::move(owned));
+    return;
+  }
+  const model::Group* g = owned.get();
+  byName_.emplace(owned->name, g);
+  groups_.push_back(std::move(owned));
+  for (const model::StateEntry& e : g->states) {
+    if (e.state) byUuid_.emplace(e.state->uuid, StateRef{g, &e});
+  }
+}
+
+// Unlisted state files beside the group file.
+void Workspace::findOrphans(model::Group& group, const std::set<std::string>& listed) {
   std::error_code ec;
   std::vector<fs::path> candidates;
   for (const auto& item : fs::directory_iterator(group.dir, ec)) {
@@ -160,7 +325,6 @@ void Workspace::loadStates(model::Group& group) {
   }
   std::sort(candidates.begin(), candidates.end());
   for (const fs::path& p : candidates) {
-    std::string error;
     auto file = io::loadFile(p, sources_, diags_);
     if (file && io::rootElementName(*file, sources_) == "State") orphans_.push_back({&group, *file});
   }

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,8 +44,13 @@ public:
   // Adds a folder (searched recursively) or a single .scgxml file to the package path.
   void addSearchRoot(const std::filesystem::path& root);
   // Scans the roots and reads every group, its state files and every profiles file. Reading
-  // errors are reported; what could be read is kept.
+  // errors are reported; what could be read is kept. Group and state files are read on up to
+  // loadThreads() threads; the result, including the order of the diagnostics, is the same as
+  // reading them one after the other.
   void load();
+  // Threads for load(): 0 (the default) = one per core, at most 8; 1 = the calling thread only.
+  void setLoadThreads(unsigned threads) { loadThreads_ = threads; }
+  [[nodiscard]] unsigned loadThreads() const;
 
   [[nodiscard]] const std::vector<std::filesystem::path>& searchRoots() const { return roots_; }
   [[nodiscard]] const std::vector<std::unique_ptr<model::Group>>& groups() const { return groups_; }
@@ -76,8 +82,12 @@ private:
             std::vector<std::filesystem::path>& profileFiles);
   void scanUnsorted(const std::filesystem::path& root, std::vector<std::filesystem::path>& groupFiles,
                     std::vector<std::filesystem::path>& profileFiles);
-  void loadGroup(const std::filesystem::path& file);
-  void loadStates(model::Group& group);
+  struct GroupJob;
+  struct StateJob;
+  void loadGroups(const std::vector<std::filesystem::path>& files);
+  void planStates(GroupJob& job, std::vector<StateJob>& stateJobs);
+  void commitGroup(GroupJob& job, std::vector<StateJob>& stateJobs);
+  void findOrphans(model::Group& group, const std::set<std::string>& listed);
 
   SourceManager& sources_;
   DiagnosticEngine& diags_;
@@ -91,6 +101,7 @@ private:
   std::vector<const model::Group*> groupsWithUnreadableStates_;
   std::vector<OrphanFile> orphans_;
   model::ProfileTree profiles_;
+  unsigned loadThreads_ = 0;
 };
 
 }  // namespace scc::resolve

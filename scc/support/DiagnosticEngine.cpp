@@ -22,6 +22,21 @@ Diagnostic& DiagnosticEngine::report(Rule rule, SourceLoc loc, std::string messa
   return d;
 }
 
+void DiagnosticEngine::takeFrom(DiagnosticEngine& other, std::size_t first, std::size_t last) {
+  if (&other == this || first >= last) return;
+  std::scoped_lock lock(mutex_, other.mutex_);
+  last = std::min(last, other.diagnostics_.size());
+  for (std::size_t i = first; i < last; ++i) {
+    Diagnostic& d = diagnostics_.emplace_back(std::move(other.diagnostics_[i]));
+    d.severity = effectiveSeverity(d.rule);
+  }
+}
+
+std::size_t DiagnosticEngine::size() const {
+  std::lock_guard lock(mutex_);
+  return diagnostics_.size();
+}
+
 void DiagnosticEngine::overrideSeverity(Rule rule, Severity severity) {
   std::lock_guard lock(mutex_);
   overrides_[rule] = severity;

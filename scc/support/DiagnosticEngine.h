@@ -20,6 +20,14 @@ public:
   // valid while other diagnostics are reported; use it to attach notes.
   Diagnostic& report(Rule rule, SourceLoc loc, std::string message);
 
+  // Moves diagnostics [first, last) of `other`, in their report order, to the end of this
+  // engine, as if they had been reported here (the severity is this engine's for the rule).
+  // Lets work done on other threads report into an engine of its own and be replayed in a
+  // fixed order; `other` keeps moved-from entries.
+  void takeFrom(DiagnosticEngine& other, std::size_t first, std::size_t last);
+  // The number of diagnostics reported so far.
+  [[nodiscard]] std::size_t size() const;
+
   void overrideSeverity(Rule rule, Severity severity);
   void setWarningsAsErrors(bool on) { warningsAsErrors_ = on; }
 

@@ -1,5 +1,9 @@
 #include "scc/support/Files.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -39,24 +43,34 @@ std::optional<std::string> readFile(const fs::path& path, std::string& error) {
     error = "is not a regular file";
     return std::nullopt;
   }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
+  // open/fstat/read rather than stdio: no stream buffer, no second copy, one look-up of the
+  // path fewer (every state file of a package path comes through here).
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
     error = std::strerror(errno);
     return std::nullopt;
   }
+  struct stat st {};
+  std::size_t expected = ::fstat(fd, &st) == 0 && st.st_size > 0 ? static_cast<std::size_t>(st.st_size) : 0;
   std::string data;
-  auto size = fs::file_size(path, ec);
-  if (!ec) data.reserve(static_cast<std::size_t>(size));
-  char buffer[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) data.append(buffer, n);
-  bool failed = std::ferror(f) != 0;
-  int savedErrno = errno;
-  std::fclose(f);
-  if (failed) {
-    error = std::strerror(savedErrno);
-    return std::nullopt;
+  // One byte more than expected, so that a file of the expected size ends with a read of 0.
+  data.resize(expected + 1);
+  std::size_t used = 0;
+  for (;;) {
+    if (used == data.size()) data.resize(data.size() * 2);
+    ssize_t n = ::read(fd, data.data() + used, data.size() - used);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      int savedErrno = errno;
+      ::close(fd);
+      error = std::strerror(savedErrno);
+      return std::nullopt;
+    }
+    if (n == 0) break;
+    used += static_cast<std::size_t>(n);
   }
+  ::close(fd);
+  data.resize(used);
   return data;
 }
 

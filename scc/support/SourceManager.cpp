@@ -1,10 +1,16 @@
 #include "scc/support/SourceManager.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cstring>
 
 namespace scc {
 namespace {
+
+constexpr std::size_t kFirstBlock = std::size_t{1} << 20;    // 1 MiB, then doubling up to
+constexpr std::size_t kLargestBlock = std::size_t{32} << 20;  // 32 MiB
+constexpr std::size_t kHugePagesFrom = std::size_t{4} << 20;  // ask for huge pages from 4 MiB
 
 std::vector<std::uint32_t> computeLineStarts(std::string_view text) {
   std::vector<std::uint32_t> starts{0};
@@ -26,24 +32,112 @@ bool isNameChar(char c) {
 
 }  // namespace
 
+SourceManager::~SourceManager() {
+  for (const Block& b : blocks_) {
+    if (b.mapped) {
+      munmap(b.data, b.size);
+    } else {
+      delete[] b.data;
+    }
+  }
+}
+
+namespace {
+
+// A block of at least `size` bytes, mapped at once where possible.
+template <typename Block>
+Block newBlock(std::size_t size) {
+  Block b;
+  b.size = size;
+  void* p = mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p != MAP_FAILED) {
+    b.data = static_cast<char*>(p);
+    b.mapped = true;
+#ifdef MADV_HUGEPAGE
+    if (size >= kHugePagesFrom) madvise(p, size, MADV_HUGEPAGE);  // a hint; fine if refused
+#endif
+  } else {
+    b.data = new char[size];
+  }
+  return b;
+}
+
+}  // namespace
+
+// Whether AddressSanitizer instruments this build (clang: __has_feature; GCC: the macro).
+#if defined(__SANITIZE_ADDRESS__)
+#define SCC_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SCC_ADDRESS_SANITIZER 1
+#endif
+#endif
+
+char* SourceManager::allocateText(std::size_t size) {
+#ifdef SCC_ADDRESS_SANITIZER
+  // Under AddressSanitizer (tests/fuzz) every text is a heap allocation of its own, so that a
+  // read past the end of a file's text is reported; in a shared block it would read the next
+  // file's text unnoticed.
+  Block own;
+  own.data = new char[size];
+  own.size = size;
+  own.used = size;
+  blocks_.push_back(own);
+  return own.data;
+#endif
+  if (!blocks_.empty() && blocks_.back().size - blocks_.back().used >= size) {
+    Block& b = blocks_.back();
+    char* out = b.data + b.used;
+    b.used += size;
+    return out;
+  }
+  std::size_t next = blocks_.empty() ? kFirstBlock : std::min(blocks_.back().size * 2, kLargestBlock);
+  if (size > next / 2) {
+    // A text this large gets a block of its own, put before the block being filled.
+    auto b = newBlock<Block>(size);
+    b.used = size;
+    blocks_.insert(blocks_.empty() ? blocks_.end() : blocks_.end() - 1, b);
+    return b.data;
+  }
+  auto b = newBlock<Block>(next);
+  b.used = size;
+  blocks_.push_back(b);
+  return b.data;
+}
+
 FileId SourceManager::addFile(std::string path, std::string contents) {
-  auto starts = computeLineStarts(contents);
   std::lock_guard lock(mutex_);
-  files_.push_back(File{std::move(path), std::move(contents), std::move(starts)});
+  std::string_view text;
+  if (!contents.empty()) {
+    char* at = allocateText(contents.size());
+    std::memcpy(at, contents.data(), contents.size());
+    text = std::string_view(at, contents.size());
+  }
+  files_.emplace_back(std::move(path), text);
   return static_cast<FileId>(files_.size() - 1);
 }
 
 FileId SourceManager::addPath(std::string path) { return addFile(std::move(path), {}); }
 
+const SourceManager::File* SourceManager::find(FileId id) const {
+  std::lock_guard lock(mutex_);
+  return id < files_.size() ? &files_[id] : nullptr;
+}
+
+const std::vector<std::uint32_t>& SourceManager::lineStarts(const File& f) {
+  std::call_once(f.linesOnce, [&] { f.lineStarts = computeLineStarts(f.contents); });
+  return f.lineStarts;
+}
+
 const std::string& SourceManager::path(FileId id) const {
   static const std::string kNone = "<unknown>";
-  std::lock_guard lock(mutex_);
-  return id < files_.size() ? files_[id].path : kNone;
+  const File* f = find(id);
+  return f != nullptr ? f->path : kNone;
 }
 
 std::string_view SourceManager::contents(FileId id) const {
-  std::lock_guard lock(mutex_);
-  return id < files_.size() ? std::string_view(files_[id].contents) : std::string_view();
+  const File* f = find(id);
+  return f != nullptr ? f->contents : std::string_view();
 }
 
 std::size_t SourceManager::fileCount() const {
@@ -52,28 +146,28 @@ std::size_t SourceManager::fileCount() const {
 }
 
 std::string_view SourceManager::lineText(FileId id, std::uint32_t line) const {
-  std::lock_guard lock(mutex_);
-  if (id >= files_.size() || line == 0) return {};
-  const File& f = files_[id];
-  if (line > f.lineStarts.size()) return {};
-  std::size_t begin = f.lineStarts[line - 1];
-  std::size_t end = line < f.lineStarts.size() ? f.lineStarts[line] : f.contents.size();
-  std::string_view text(f.contents.data() + begin, end - begin);
+  const File* f = find(id);
+  if (f == nullptr || line == 0) return {};
+  const std::vector<std::uint32_t>& starts = lineStarts(*f);
+  if (line > starts.size()) return {};
+  std::size_t begin = starts[line - 1];
+  std::size_t end = line < starts.size() ? starts[line] : f->contents.size();
+  std::string_view text(f->contents.data() + begin, end - begin);
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.remove_suffix(1);
   return text;
 }
 
 SourceLoc SourceManager::locationOf(FileId id, std::size_t offset) const {
-  std::lock_guard lock(mutex_);
   SourceLoc loc;
   loc.file = id;
-  if (id >= files_.size()) return loc;
-  const File& f = files_[id];
-  offset = std::min(offset, f.contents.size());
-  auto it = std::upper_bound(f.lineStarts.begin(), f.lineStarts.end(), offset);
-  auto lineIndex = static_cast<std::uint32_t>(it - f.lineStarts.begin());  // 1-based
+  const File* f = find(id);
+  if (f == nullptr) return loc;
+  const std::vector<std::uint32_t>& starts = lineStarts(*f);
+  offset = std::min(offset, f->contents.size());
+  auto it = std::upper_bound(starts.begin(), starts.end(), offset);
+  auto lineIndex = static_cast<std::uint32_t>(it - starts.begin());  // 1-based
   loc.line = lineIndex;
-  loc.column = static_cast<std::uint32_t>(offset - f.lineStarts[lineIndex - 1]) + 1;
+  loc.column = static_cast<std::uint32_t>(offset - starts[lineIndex - 1]) + 1;
   loc.offset = static_cast<std::uint32_t>(offset);
   return loc;
 }

@@ -6,6 +6,6 @@ foreach(t IN LISTS cli_tests)
   string(REPLACE "/" "." name "${name}")
   add_test(NAME cli.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-cli-test.sh $<TARGET_FILE:scc> ${SCC_SAMPLES_DIR}
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${t})
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${t} ${CMAKE_BINARY_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()

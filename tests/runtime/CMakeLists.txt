@@ -1,7 +1,7 @@
 # Runtime tests: the executor on real-looking charts (data/) with user classes defined in the
 # tests. The same tests run under ThreadSanitizer (label tsan) and AddressSanitizer (label
 # asan); those builds compile the runtime into the test binary with instrumentation.
-set(runtime_test_sources ConcurrencyTest.cpp LifecycleTest.cpp MappingTest.cpp PhaseTest.cpp)
+set(runtime_test_sources ConcurrencyTest.cpp LifecycleTest.cpp MappingTest.cpp PhaseTest.cpp RemoteStatesTest.cpp)
 set(runtime_test_defs SCC_RUNTIME_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                       SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
@@ -24,7 +24,8 @@ foreach(san IN ITEMS thread address)
   add_executable(${t} ${runtime_test_sources} ${runtime_sources})
   target_link_libraries(${t} PRIVATE scc_check Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
                                      ${CMAKE_DL_LIBS} GTest::gtest_main)
-  target_compile_definitions(${t} PRIVATE ${runtime_test_defs} SCC_BUILD_PLUGIN_DIR="${SCC_BUILD_PLUGIN_DIR}")
+  target_compile_definitions(${t} PRIVATE ${runtime_test_defs} SCC_BUILD_PLUGIN_DIR="${SCC_BUILD_PLUGIN_DIR}"
+                                                     SCC_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_LIBDIR}/scc/plugins")
   target_compile_options(${t} PRIVATE -fsanitize=${san} -fno-omit-frame-pointer -O1 -g)
   target_link_options(${t} PRIVATE -fsanitize=${san})
   scc_warnings(${t})

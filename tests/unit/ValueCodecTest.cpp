@@ -491,6 +491,20 @@ TEST(ValueCodecErrors, InvalidJsonGivesTheByteOffset) {
   }
 }
 
+TEST(ValueCodecErrors, NumberBeyondADoubleIsInvalidJson) {
+  // Found by tests/fuzz: nlohmann-json reports 1e400 as out_of_range, not as a parse error, and
+  // scc validate ended with an internal error instead of a diagnostic.
+  std::string json = single("::armarx::DoubleVariantData", "1e400");
+  auto v = io::parseArmarXValue(json, t("double"));
+  ASSERT_FALSE(v.ok());
+  EXPECT_THAT(v.error().message, HasSubstr("invalid JSON: the number 1e400 is out of range"));
+  EXPECT_EQ(v.error().offset, json.find("1e400"));
+  auto plain = io::parseAnyValue("[1, -1e400]", t("List(double)"));
+  ASSERT_FALSE(plain.ok());
+  EXPECT_THAT(plain.error().message, HasSubstr("-1e400"));
+  EXPECT_EQ(plain.error().offset, 4U);
+}
+
 TEST(ValueCodecErrors, TrailingGarbageIsInvalidJson) {
   auto v = io::parseArmarXValue(single("::armarx::IntVariantData", "1") + "}", t("int"));
   ASSERT_FALSE(v.ok());

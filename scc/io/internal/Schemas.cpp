@@ -53,10 +53,16 @@ constexpr int kMaxSchemaErrorsPerFile = 20;
 std::string schemaMessage(const char* raw) {
   std::string m = raw != nullptr ? raw : "schema violation";
   while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
-  // "Element 'Foo': ..." -> "<Foo>: ..."; libxml2 also names attributes as 'Foo'.
+  // "Element 'Foo': ..." -> "<Foo>: ..." and "Element 'Foo', attribute 'bar': ..." ->
+  // "<Foo> attribute 'bar': ...". The element's name ends at the first quote after it: the
+  // first "': " would be the attribute's end in the second form.
   if (m.rfind("Element '", 0) == 0) {
-    std::size_t end = m.find("': ");
-    if (end != std::string::npos) m = "<" + m.substr(9, end - 9) + ">: " + m.substr(end + 3);
+    std::size_t end = m.find('\'', 9);
+    if (end != std::string::npos && m.compare(end, 3, "': ") == 0) {
+      m = "<" + m.substr(9, end - 9) + ">" + m.substr(end + 1);
+    } else if (end != std::string::npos && m.compare(end, 14, "', attribute '") == 0) {
+      m = "<" + m.substr(9, end - 9) + "> " + m.substr(end + 3);
+    }
   }
   return m;
 }
@@ -75,6 +81,10 @@ void onSchemaError(void* userData, xmlErrorPtr error) {
 }
 
 }  // namespace
+
+void compileSchemas() {
+  for (SchemaKind kind : {SchemaKind::Group, SchemaKind::State, SchemaKind::Profiles}) compiledSchema(kind);
+}
 
 bool validateSchema(xmlDoc* doc, SchemaKind kind, FileId file, const SourceManager& sources,
                     DiagnosticEngine& diags) {

@@ -8,6 +8,9 @@ namespace scc::io::detail {
 
 enum class SchemaKind { Group, State, Profiles };
 
+// Compiles every embedded schema now (each is compiled once per process, on first use).
+void compileSchemas();
+
 // Reports every schema violation as SCC0005 at its line; returns true if the document is valid.
 bool validateSchema(xmlDoc* doc, SchemaKind kind, FileId file, const SourceManager& sources,
                     DiagnosticEngine& diags);

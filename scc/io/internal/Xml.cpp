@@ -4,6 +4,7 @@
 #include <libxml/xmlerror.h>
 
 #include <climits>
+#include <cstring>
 #include <memory>
 #include <mutex>
 
@@ -20,6 +21,8 @@ struct ParseContext {
   bool reported = false;
 };
 
+}  // namespace
+
 void initLibxml() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -31,6 +34,8 @@ void initLibxml() {
     });
   });
 }
+
+namespace {
 
 void silentGenericError(void*, const char*, ...) {}
 
@@ -178,6 +183,7 @@ namespace {
 // If a comment, CDATA section or processing instruction starts at `pos`, the offset just past
 // its end (the end of the text if it is not closed); else `pos`.
 std::size_t endOfNonElement(std::string_view text, std::size_t pos) {
+  if (pos + 1 >= text.size() || (text[pos + 1] != '!' && text[pos + 1] != '?')) return pos;  // the usual case
   struct Span {
     std::string_view open, close;
   };
@@ -209,9 +215,28 @@ SourceLoc LocationCursor::locate(const xmlNode* element) {
     ++pos;
   }
   if (pos == std::string_view::npos) return locateNode(element, file_, sources_);
-  SourceLoc loc = sources_.locationOf(file_, pos);
+  SourceLoc loc = at(pos);
   if (recordedLine != 0 && loc.line > recordedLine) return locateNode(element, file_, sources_);
   offset_ = pos + 1;
+  return loc;
+}
+
+SourceLoc LocationCursor::at(std::size_t pos) {
+  if (pos < counted_) return sources_.locationOf(file_, pos);
+  const char* begin = text_.data();
+  for (std::size_t p = counted_; p < pos;) {
+    const void* nl = std::memchr(begin + p, '\n', pos - p);
+    if (nl == nullptr) break;
+    p = static_cast<std::size_t>(static_cast<const char*>(nl) - begin) + 1;
+    ++line_;
+    lineStart_ = p;
+  }
+  counted_ = pos;
+  SourceLoc loc;
+  loc.file = file_;
+  loc.line = line_;
+  loc.column = static_cast<std::uint32_t>(pos - lineStart_) + 1;
+  loc.offset = static_cast<std::uint32_t>(pos);
   return loc;
 }
 

@@ -18,6 +18,9 @@ struct DocDeleter {
 };
 using DocPtr = std::unique_ptr<xmlDoc, DocDeleter>;
 
+// xmlInitParser and scc's global libxml2 settings, once per process (parseXml calls it).
+void initLibxml();
+
 // Parses a file already registered in `sources`. Network access, DTD loading and entity
 // substitution are off; a DOCTYPE is refused before anything in it is used. Reports SCC0002 or
 // SCC0003 and returns null on failure.
@@ -31,10 +34,17 @@ public:
   SourceLoc locate(const xmlNode* element);
 
 private:
+  // Line and column of `pos`, counted on from the last position (the cursor only moves forward;
+  // the same result as SourceManager::locationOf, without its line table).
+  SourceLoc at(std::size_t pos);
+
   FileId file_;
   const SourceManager& sources_;
   std::string_view text_;
   std::size_t offset_ = 0;
+  std::size_t counted_ = 0;     // line breaks are counted up to here
+  std::uint32_t line_ = 1;      // the line of counted_
+  std::size_t lineStart_ = 0;   // the offset where that line starts
 };
 
 // Location of a node when no cursor is at hand (schema errors): searched backwards from the

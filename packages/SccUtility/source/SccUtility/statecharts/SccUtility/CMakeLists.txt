@@ -4,4 +4,5 @@ target_link_libraries(SccUtilityPlugin PRIVATE scc_runtime)
 set_target_properties(SccUtilityPlugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SCC_BUILD_PLUGIN_DIR}
                                                   PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
 scc_warnings(SccUtilityPlugin)
+set_target_properties(SccUtilityPlugin PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
 install(TARGETS SccUtilityPlugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/scc/plugins)

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The demo on a fresh Debian 12 machine: installs the packages, builds scc, and shows it at work
+# on the shipped examples.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+bash scripts/build.sh
+scc=build/scc/cli/scc
+ex=examples
+say() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
+
+say "scc validate: the shipped example packages are clean"
+for d in $ex/*/; do
+  [[ "$d" == */broken/ || ! -d "$d/source" ]] && continue
+  $scc validate "$d" && echo "$d: no diagnostics"
+done
+
+say "scc validate on a broken example: compiler-style diagnostics"
+$scc validate $ex/broken || true
+
+say "scc run: the paper's counter loop, no C++ (a Counter substate looping on itself)"
+$scc run $ex/CounterLoop/source/CounterLoop/statecharts/CounterLoopGroup/CounterLoopGroup.scgxml CountTo -i max=5
+
+say "scc run: one chart, two profiles (TableHeight 900 mm in simulation, 800 mm on the real robot)"
+for p in TableHeightSimulation TableHeightReal; do
+  $scc run --profile $p $ex/TableHeight/source/TableHeight/statecharts/TableHeightGroup/TableHeightGroup.scgxml ApproachTable
+done
+
+say "scc run: a state with C++ user code, built with scc_add_statechart_group"
+$scc run --plugin-path build/examples/plugins \
+  $ex/Statistics/source/Statistics/statecharts/StatisticsGroup/StatisticsGroup.scgxml Describe -i 'values=[3, 1, 4, 1, 5]'

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The whole test suite on a fresh Debian 12 machine: installs the packages, builds, runs every
+# test with ctest. Ends with ctest's summary line. .ci/run runs exactly this.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+bash scripts/build.sh
+jobs=$(nproc 2>/dev/null || echo 2)
+status=0
+(cd build && ctest -j "$jobs" --output-on-failure --timeout 1200) | tee build/ctest.log || status=$?
+grep -E '^[0-9]+% tests passed' build/ctest.log | tail -n 1
+exit $status

@@ -1,0 +1,62 @@
+# libFuzzer targets over the reading and validation pipeline (see README.md). Only built with
+# -DSCC_BUILD_FUZZ=ON and clang; never part of the normal build or of CI.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SCC_BUILD_FUZZ needs clang (libFuzzer): configure with "
+                      "-DCMAKE_CXX_COMPILER=clang++-19 -DCMAKE_C_COMPILER=clang-19")
+endif()
+
+# The scc sources the targets need, compiled again here with coverage instrumentation
+# (-fsanitize=fuzzer-no-link): linking the normal shared libraries would leave the code under
+# test invisible to the fuzzer. The libraries' own source lists are the one place they are named.
+set(fuzz_scc_sources)
+foreach(lib scc_support scc_model scc_io scc_resolve scc_check)
+  get_target_property(dir ${lib} SOURCE_DIR)
+  get_target_property(srcs ${lib} SOURCES)
+  foreach(s IN LISTS srcs)
+    if(s MATCHES "EmbeddedSchemas\\.cpp$")
+      continue()  # generated below, in this folder
+    endif()
+    if(NOT IS_ABSOLUTE "${s}")
+      set(s "${dir}/${s}")
+    endif()
+    list(APPEND fuzz_scc_sources "${s}")
+  endforeach()
+endforeach()
+
+# The embedded XSDs, generated here too: a custom command's output can only be used by targets
+# of the folder that declares it.
+set(embedded ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedSchemas.cpp)
+string(REPLACE ";" "," schema_names "${SCC_SCHEMAS}")
+set(schema_files ${SCC_SCHEMA_DIR}/common.xsd)
+foreach(s IN LISTS SCC_SCHEMAS)
+  list(APPEND schema_files ${SCC_SCHEMA_DIR}/${s}.xsd)
+endforeach()
+add_custom_command(
+  OUTPUT ${embedded}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded} -DDIR=${SCC_SCHEMA_DIR} -DSCHEMAS=${schema_names}
+          -P ${SCC_SCHEMA_DIR}/Embed.cmake
+  DEPENDS ${schema_files} ${SCC_SCHEMA_DIR}/Embed.cmake
+  COMMENT "Embedding the XSD schemas (fuzz build)")
+
+add_library(scc_fuzz_core OBJECT ${fuzz_scc_sources} ${embedded})
+target_include_directories(scc_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scc_fuzz_core PUBLIC LibXml2::LibXml2 nlohmann_json::nlohmann_json)
+target_compile_definitions(scc_fuzz_core PRIVATE SCC_SOURCE_PACKAGES_DIR="${SCC_SOURCE_PACKAGES_DIR}")
+target_compile_options(scc_fuzz_core PRIVATE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+scc_warnings(scc_fuzz_core)
+# libstdc++ 12's own std::stable_sort calls the deprecated std::get_temporary_buffer; clang 19
+# reports that at the caller's instantiation, so the warning is about the header, not scc.
+target_compile_options(scc_fuzz_core PRIVATE -Wno-deprecated-declarations)
+
+function(scc_fuzz_target name)
+  add_executable(${name} ${name}.cpp)
+  # Linking the object library links its objects.
+  target_link_libraries(${name} PRIVATE scc_fuzz_core)
+  target_compile_definitions(${name} PRIVATE SCC_VERSION="${PROJECT_VERSION}")
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address)
+  scc_warnings(${name})
+endfunction()
+
+scc_fuzz_target(fuzz_read_validate)
+scc_fuzz_target(fuzz_values)

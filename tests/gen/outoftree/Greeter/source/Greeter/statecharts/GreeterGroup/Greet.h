@@ -1,0 +1,12 @@
+#pragma once
+
+#include "Greet.generated.h"
+
+namespace GreeterGroup {
+
+class Greet : public GreetGeneratedBase<Greet> {
+public:
+  void onEnter() override;
+};
+
+}  // namespace GreeterGroup
