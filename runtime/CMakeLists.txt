@@ -1,9 +1,14 @@
 
 scc_library(scc_runtime
-  SOURCES Condition.cpp Conversions.cpp GeneratedAccess.cpp Instance.cpp PluginLoader.cpp Program.cpp ProgramBuilder.cpp Statechart.cpp
-          StatechartContext.cpp StateRegistry.cpp TimerService.cpp Trace.cpp Types.cpp UserState.cpp WorkerPool.cpp
+  SOURCES Condition.cpp Conversions.cpp GeneratedAccess.cpp Instance.cpp observers/ConditionHandler.cpp observers/ObserverBase.cpp PluginLoader.cpp Program.cpp ProgramBuilder.cpp Statechart.cpp
+          StatechartContext.cpp StateLibrary.cpp StateRegistry.cpp TimerService.cpp Trace.cpp Types.cpp UserState.cpp
+          VisitRunner.cpp WorkerPool.cpp
   PUBLIC_DEPS scc_resolve Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 set(SCC_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/scc/plugins CACHE INTERNAL "")
 target_compile_definitions(scc_runtime PRIVATE SCC_BUILD_PLUGIN_DIR="${SCC_BUILD_PLUGIN_DIR}"
                                                SCC_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_LIBDIR}/scc/plugins")
+
+# The Ice transport (RemoteStateOfferer, RemoteState over Ice, components): its own library, so
+# that the core runtime stays free of Ice.
+add_subdirectory(ice)

@@ -17,6 +17,7 @@
 
 namespace scc::runtime {
 
+class RemoteStates;
 class UserState;
 
 // One parameter table's values; an unset parameter holds std::monostate.
@@ -68,6 +69,7 @@ public:
   std::atomic<bool> remote{false};
   std::atomic<bool> remoteDone{false};
   std::uint64_t remoteHandle = 0;
+  RemoteStates* remoteVia = nullptr;  // who runs the visit: the chart's RemoteStates, or in-process
   std::mutex conditionMutex;                    // guards conditionHandles (run() may install)
   std::vector<std::uint64_t> conditionHandles;  // conditions installed for this visit
   std::chrono::steady_clock::time_point enteredAt;

@@ -103,6 +103,10 @@ struct StateSpec {
   std::vector<ConditionSpec> conditions;
   UserStateFactory factory = nullptr;  // null: default (empty) phases
   bool hasRun = false;                 // the user class overrides run()
+  // A DynamicRemoteState's stand-in: its inputs are whatever the transitions into it map
+  // (proxyName, stateName and the target's inputs), its outputs whatever the transitions from
+  // it read. Types are checked against the target state when it is entered, not here.
+  bool dynamic = false;
 
   [[nodiscard]] bool hasSubstates() const { return !substates.empty(); }
 };

@@ -118,6 +118,7 @@ private:
       }
     }
     for (const model::Substate& sub : state.substates) spec.substates.push_back(compileSubstate(group, state, sub));
+    declareDynamicParameters(state, spec);
     if (state.startState) {
       spec.start = indexOf(state, state.startState->substateName);
       const SubstateSpec& first = spec.substates[spec.start];
@@ -170,6 +171,7 @@ private:
         return s;
       case model::SubstateKind::DynamicRemote:
         s.kind = SubstateKind::Dynamic;
+        s.state = &dynamicShell(group, sub);
         return s;
       case model::SubstateKind::Local: s.kind = SubstateKind::Local; break;
       case model::SubstateKind::Remote:
@@ -182,6 +184,82 @@ private:
     }
     s.state = &compile(*r.target.group, *r.target.entry);
     return s;
+  }
+
+  StateSpec& dynamicShell(const model::Group& group, const model::Substate& sub) {
+    StateSpec& shell = program_->addState();
+    shell.name = sub.name;
+    shell.group = &groupRuntime(group);
+    shell.dynamic = true;
+    for (const char* name : {"proxyName", "stateName"}) {
+      shell.inputs.params.push_back({name, model::Type::single(model::TypeKind::String), false, std::nullopt});
+    }
+    shell.events.push_back(kFailure);
+    shells_.emplace(&shell, &shell);
+    return shell;
+  }
+
+  static void declare(ParamTable& table, const std::string& name, const model::Type& type) {
+    if (table.find(name) == kNone) table.params.push_back({name, type.valid() ? type : model::Type::single(model::TypeKind::String), true, std::nullopt});
+  }
+
+  // The type a mapping's source has, where the parent knows it (informational for shells).
+  model::Type sourceTypeOf(const model::ParameterMapping& m, const StateSpec& parent, const StateSpec* source) {
+    auto typeIn = [&](const ParamTable& t) {
+      std::uint32_t k = t.find(m.from);
+      return k == kNone ? model::Type{} : t.params[k].type;
+    };
+    switch (m.sourceType()) {
+      case model::SourceType::Parent: {
+        model::Type t = typeIn(parent.inputs);
+        return t.valid() ? t : typeIn(parent.locals);
+      }
+      case model::SourceType::Output: return source != nullptr ? typeIn(source->outputs) : model::Type{};
+      case model::SourceType::Value: {
+        std::string v(trim(m.value.value_or("")));
+        if (v == "true" || v == "false") return model::Type::single(model::TypeKind::Bool);
+        if (!v.empty() && v.front() == '"') return model::Type::single(model::TypeKind::String);
+        if (!v.empty() && v.find_first_not_of("-0123456789") == std::string::npos) return model::Type::single(model::TypeKind::Int);
+        if (!v.empty() && v.find_first_not_of("-+.eE0123456789") == std::string::npos) return model::Type::single(model::TypeKind::Double);
+        return model::Type{};
+      }
+      default: return model::Type{};
+    }
+  }
+
+  // Fills the shells of `state`'s DynamicRemoteStates from the mappings that touch them.
+  void declareDynamicParameters(const model::State& state, StateSpec& spec) {
+    auto shellAt = [&](std::uint32_t k) -> StateSpec* {
+      const SubstateSpec& s = spec.substates[k];
+      auto it = shells_.find(s.state);
+      return it != shells_.end() ? it->second : nullptr;
+    };
+    if (state.startState) {
+      if (StateSpec* shell = shellAt(indexOf(state, state.startState->substateName))) {
+        for (const auto& m : state.startState->mappings) declare(shell->inputs, m.to, sourceTypeOf(m, spec, nullptr));
+      }
+    }
+    for (const model::Transition& t : state.transitions) {
+      const StateSpec* source = spec.substates[indexOf(state, t.from)].state;
+      if (StateSpec* shell = shellAt(indexOf(state, t.to))) {
+        for (const auto& m : t.mappings) declare(shell->inputs, m.to, sourceTypeOf(m, spec, source));
+      }
+      if (StateSpec* shell = shellAt(indexOf(state, t.from))) {
+        const StateSpec* target = spec.substates[indexOf(state, t.to)].state;
+        auto targetType = [&](const ParamTable* table, const std::string& name) {
+          std::uint32_t k = table != nullptr ? table->find(name) : kNone;
+          return k == kNone ? model::Type{} : table->params[k].type;
+        };
+        auto outputsRead = [&](const model::ParameterMappingList& list, const ParamTable* into) {
+          for (const auto& m : list) {
+            if (m.sourceType() == model::SourceType::Output) declare(shell->outputs, m.from, targetType(into, m.to));
+          }
+        };
+        outputsRead(t.mappings, target != nullptr && target != shell ? &target->inputs : nullptr);
+        outputsRead(t.toParentsLocal, &spec.locals);
+        outputsRead(t.toParentsOutput, &spec.outputs);
+      }
+    }
   }
 
   std::vector<Copy> compileCopies(const model::ParameterMappingList& mappings, const StateSpec& parent,
@@ -237,6 +315,7 @@ private:
   std::map<std::pair<const model::Group*, std::string>, StateSpec*> specs_;
   std::set<const StateSpec*> inProgress_;
   std::map<const model::Group*, GroupRuntime*> groups_;
+  std::map<const StateSpec*, StateSpec*> shells_;  // the dynamic shells, writable until built
 };
 
 }  // namespace

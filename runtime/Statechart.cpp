@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <thread>
 
 #include "runtime/Conversions.h"
 #include "runtime/Dispatch.h"
+#include "runtime/StateLibrary.h"
 #include "runtime/Trace.h"
 #include "runtime/UserState.h"
+#include "runtime/VisitRunner.h"
 
 namespace scc::runtime {
 
@@ -78,6 +81,9 @@ Statechart::~Statechart() {
   stop();
   timers_.shutdown();  // no timer callback may post once members start to go
   pool_.waitIdle(std::chrono::seconds(5));
+  // A thread of someone else's (a remote visit's reply, a test) may have finished the run with
+  // its post() and still be on its way out of the levels it processed: let it leave first.
+  while (posting_.load(std::memory_order_acquire) != 0) std::this_thread::yield();
 }
 
 StatechartContext& Statechart::context(const GroupRuntime& group) {
@@ -163,10 +169,12 @@ void Statechart::stop(RunResult::Outcome why) {
 // --- posting and draining ---------------------------------------------------------------------
 
 void Statechart::post(Event e) {
+  DispatchState& ds = dispatchState();
+  // Only the outermost post of a thread counts; nested ones run inside it.
+  PostingGuard posting(ds.depth == 0 ? &posting_ : nullptr);
   if (trace_ != nullptr) trace_->eventSent(e);
   Instance* parent = e.source->parent;
   Level& level = levelOf(*e.source);
-  DispatchState& ds = dispatchState();
   // Fast path: nothing is queued before this event and the level is free; process it here,
   // without a trip through the queue.
   if (ds.depth == 0 && level.queued.load(std::memory_order_acquire) == 0 && level.processMutex.try_lock()) {
@@ -311,11 +319,14 @@ void Statechart::processTop(Event& e) {
   }
   result.durationMs = millisSince(started_);
   resetParameters(r);
+  std::optional<RunResult> reported;
+  if (onFinished_) reported = result;
   {
     std::lock_guard guard(resultMutex_);
     result_ = std::move(result);
   }
   resultChanged_.notify_all();
+  if (reported) onFinished_(*reported);
 }
 
 void Statechart::unhandledFailure(Instance& parent, Instance& source, const Event& e) {
@@ -337,12 +348,6 @@ void Statechart::takeTransition(Instance& parent, Instance& source, const Transi
   leave(source, false);
   std::string error;
   const SubstateSpec& target = parent.spec.substates[t.to];
-  if (target.kind == SubstateKind::Dynamic) {
-    resetParameters(source);
-    parent.activeChild = kNone;
-    fail(parent, parent.generation.load(std::memory_order_relaxed), dynamicUnsupported(parent, target));
-    return;
-  }
   Instance* next = target.kind == SubstateKind::End ? nullptr : &parent.child(t.to);
   {
     ParamGuard parentGuard(parent);
@@ -381,11 +386,106 @@ void Statechart::enterRemote(Instance& i, std::uint64_t g) {
   for (std::size_t k = 0; k < spec.inputs.size(); ++k) {
     if (i.inputs.values[k].isSet()) inputs.emplace_back(spec.inputs.params[k].name, i.inputs.values[k]);
   }
+  visitRemote(i, g, *remote_, spec.group->name, spec.name, inputs);
+}
+
+void Statechart::visitRemote(Instance& i, std::uint64_t g, RemoteStates& via, const std::string& group,
+                             const std::string& state, const RemoteStates::Parameters& inputs) {
   i.remote.store(true, std::memory_order_relaxed);
   i.remoteDone.store(false, std::memory_order_relaxed);
-  i.remoteHandle = remote_->enter(spec.group->name, spec.name, inputs,
-                                  [this, &i, g](const std::string& event, RemoteStates::Parameters outputs,
-                                                const std::string& reason) { remoteFinished(i, g, event, std::move(outputs), reason); });
+  i.remoteVia = &via;
+  i.remoteHandle = via.enter(group, state, inputs,
+                             [this, &i, g](const std::string& event, RemoteStates::Parameters outputs,
+                                           const std::string& reason) { remoteFinished(i, g, event, std::move(outputs), reason); });
+}
+
+// A DynamicRemoteState (paper 3.3.8): its inputs name the target (proxyName, stateName); the
+// target is compiled on demand, its inputs are checked against what the transition mapped, and
+// it is visited like a remote state: in its offerer if its group is remote, else in-process.
+void Statechart::enterDynamic(Instance& i, std::uint64_t g) {
+  const std::string where = "DynamicRemoteState '" + i.path + "'";
+  const std::string* proxyName = i.inputs.values[0].get<std::string>();
+  const std::string* stateName = i.inputs.values[1].get<std::string>();
+  if (proxyName == nullptr || stateName == nullptr) {
+    fail(i, g, where + ": its inputs proxyName and stateName must be strings");
+    return;
+  }
+  if (library_ == nullptr) {
+    fail(i, g, where + " cannot be entered: this run has no state library to find '" + *stateName + "' in");
+    return;
+  }
+  std::string group = library_->groupOfOfferer(*proxyName);
+  if (group.empty()) {
+    fail(i, g, where + ": proxyName '" + *proxyName + "' names no group on the package path");
+    return;
+  }
+  auto target = library_->program(group, *stateName);
+  if (!target) {
+    fail(i, g, where + ": cannot enter '" + group + "::" + *stateName + "': " + target.error().message);
+    return;
+  }
+  std::string mismatch = dynamicMismatch(i, *(*target)->top(), group + "::" + *stateName);
+  if (!mismatch.empty()) {
+    fail(i, g, where + ": " + mismatch);
+    return;
+  }
+  RemoteStates::Parameters inputs;
+  for (std::size_t k = 2; k < i.spec.inputs.size(); ++k) {
+    if (i.inputs.values[k].isSet()) inputs.emplace_back(i.spec.inputs.params[k].name, i.inputs.values[k]);
+  }
+  if (trace_ != nullptr) trace_->note("dynamic.resolved", i.path, group + "::" + *stateName);
+  bool remote = remote_ != nullptr && remote_->isRemote(group);
+  visitRemote(i, g, remote ? *remote_ : localVisits(), group, *stateName, inputs);
+}
+
+std::string Statechart::dynamicMismatch(const Instance& i, const StateSpec& target, const std::string& name) const {
+  std::vector<std::string> mapped;
+  for (std::size_t k = 2; k < i.spec.inputs.size(); ++k) {
+    const Value& v = i.inputs.values[k];
+    const std::string& input = i.spec.inputs.params[k].name;
+    if (!v.isSet()) continue;
+    mapped.push_back(input);
+    std::uint32_t slot = target.inputs.find(input);
+    if (slot == kNone) return "the target '" + name + "' has no input '" + input + "'";
+    const ParamSpec& p = target.inputs.params[slot];
+    if (v.kind() != p.type.kind || (p.type.isContainer() && v.type() != p.type)) {
+      return "input '" + input + "' of the target '" + name + "' must be " + p.type.docName() + ", got " +
+             v.type().docName();
+    }
+  }
+  for (const ParamSpec& p : target.inputs.params) {
+    if (p.optional || p.defaultValue || std::find(mapped.begin(), mapped.end(), p.name) != mapped.end()) continue;
+    return "the target '" + name + "' requires input '" + p.name + "' (" + p.type.docName() +
+           "), which is not mapped";
+  }
+  return {};
+}
+
+RemoteStates& Statechart::localVisits() {
+  std::lock_guard lock(localVisitsMutex_);
+  if (!localVisits_) {
+    localVisits_ = std::make_unique<VisitRunner>(*library_, components_);
+    localVisits_->setRemoteStates(remote_);
+  }
+  return *localVisits_;
+}
+
+bool Statechart::postToActiveSubstate(std::string_view name, EventParameters params) {
+  auto id = program_->findEvent(name);
+  Instance& r = *root_;
+  if (!id || !r.level) return false;
+  Event e;
+  {
+    LevelLock lock(*r.level);
+    Instance* child = r.activeChildInstance();
+    if (child == nullptr || !r.active.load(std::memory_order_acquire)) return false;
+    e.source = child;
+    e.generation = child->generation.load(std::memory_order_acquire);
+  }
+  e.id = *id;
+  e.params = std::move(params);
+  post(std::move(e));
+  return true;
 }
 
 void Statechart::remoteFinished(Instance& i, std::uint64_t g, const std::string& event,
@@ -401,18 +501,16 @@ void Statechart::remoteFinished(Instance& i, std::uint64_t g, const std::string&
     const ParamTable& table = i.spec.outputs;
     for (auto& [name, value] : outputs) {
       std::uint32_t slot = table.find(name);
-      if (slot != kNone && value.type() == table.params[slot].type) i.outputs.values[slot] = std::move(value);
+      // A dynamic state's outputs take whatever type its target gave them.
+      if (slot != kNone && (i.spec.dynamic || value.type() == table.params[slot].type)) {
+        i.outputs.values[slot] = std::move(value);
+      }
     }
   }
   auto id = program_->findEvent(event);
   e.id = id ? *id : kFailure;
   if (!id) e.reason = "remote state '" + i.path + "' ended with event '" + event + "', which this statechart does not know";
   post(std::move(e));
-}
-
-std::string Statechart::dynamicUnsupported(const Instance& parent, const SubstateSpec& sub) const {
-  return "state '" + parent.path + "': DynamicRemoteState '" + sub.name +
-         "' cannot be entered in a single-process run; it needs the distributed runtime";
 }
 
 // --- entering and leaving -------------------------------------------------------------------------
@@ -429,7 +527,7 @@ void Statechart::enter(Instance& i, const std::string& copyError) {
       const ParamSpec& p = spec.inputs.params[k];
       Value& v = i.inputs.values[k];
       if (!v.isSet() && p.defaultValue) v = *p.defaultValue;
-      if (!error.empty()) continue;
+      if (!error.empty() || (spec.dynamic && p.optional)) continue;  // the target checks those
       if (!v.isSet()) {
         if (!p.optional) {
           error = "state '" + i.path + "': required input '" + p.name + "' (" + p.type.docName() +
@@ -454,6 +552,10 @@ void Statechart::enter(Instance& i, const std::string& copyError) {
   if (trace_ != nullptr) trace_->stateEntered(i);
   if (!error.empty()) {
     fail(i, g, std::move(error));
+    return;
+  }
+  if (spec.dynamic) {
+    enterDynamic(i, g);
     return;
   }
   if (remote_ != nullptr && i.parent != nullptr && remote_->isRemote(spec.group->name)) {
@@ -506,7 +608,14 @@ std::string Statechart::addCondition(Instance& i, std::uint64_t g, const Conditi
   }
   EventId event = c.event;
   std::string why;
-  std::uint64_t handle = conditions_->install(c, i.user.get(), [this, &i, g, event] {
+  ConditionOwner owner;
+  owner.statePath = i.path;
+  owner.parameter = [&i](std::string_view name) -> std::optional<Value> {
+    if (std::uint32_t k = i.spec.inputs.find(name); k != kNone) return i.inputs.values[k];
+    if (std::uint32_t k = i.spec.locals.find(name); k != kNone) return i.locals.values[k];
+    return std::nullopt;
+  };
+  std::uint64_t handle = conditions_->install(c, owner, [this, &i, g, event] {
     if (!i.isVisit(g)) return;
     Event e;
     e.id = event;
@@ -546,10 +655,6 @@ void Statechart::enterChildren(Instance& i) {
       up.generation = i.generation.load(std::memory_order_relaxed);
       up.endState = spec.start;
       post(std::move(up));
-      return;
-    }
-    if (sub.kind == SubstateKind::Dynamic) {
-      fail(i, i.generation.load(std::memory_order_relaxed), dynamicUnsupported(i, sub));
       return;
     }
     Instance& first = i.child(spec.start);
@@ -596,7 +701,7 @@ void Statechart::leave(Instance& i, bool broken) {
   i.active.store(false, std::memory_order_release);  // run() sees isRunningTaskStopped()
   if (i.remote.load(std::memory_order_relaxed)) {
     // A remote visit that has not reported yet is broken there (its onBreak runs remotely).
-    if (!i.remoteDone.load(std::memory_order_relaxed)) remote_->breakVisit(i.remoteHandle);
+    if (!i.remoteDone.load(std::memory_order_relaxed)) i.remoteVia->breakVisit(i.remoteHandle);
     i.remote.store(false, std::memory_order_relaxed);
     if (trace_ != nullptr) trace_->stateLeft(i, broken, millisSince(i.enteredAt));
     return;

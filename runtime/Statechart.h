@@ -15,6 +15,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "runtime/Event.h"
@@ -27,7 +28,9 @@
 
 namespace scc::runtime {
 
+class StateLibrary;
 class Trace;
+class VisitRunner;
 
 struct RunResult {
   enum class Outcome { Finished, Failed, TimedOut, Stopped };
@@ -48,11 +51,18 @@ public:
   [[nodiscard]] virtual std::optional<Value> read(std::string_view datafield) const = 0;
 };
 
+// The state a condition is installed for: its path (for the history) and its input and local
+// parameters (for `$name` arguments); also states without a user class install conditions.
+struct ConditionOwner {
+  std::string statePath;
+  std::function<std::optional<Value>(std::string_view name)> parameter;  // nullopt: no such parameter
+};
+
 class ConditionService {
 public:
   virtual ~ConditionService() = default;
   // Installs the condition for a state's visit; `fire` posts the event. Returns a handle.
-  virtual std::uint64_t install(const ConditionSpec& spec, const UserState* owner,
+  virtual std::uint64_t install(const ConditionSpec& spec, const ConditionOwner& owner,
                                 std::function<void()> fire, std::string& error) = 0;
   virtual void remove(std::uint64_t handle) = 0;
 };
@@ -69,6 +79,13 @@ public:
   void setConditionService(ConditionService* service) { conditions_ = service; }
   // States of groups that run in other processes are entered through this (see RemoteStates.h).
   void setRemoteStates(RemoteStates* remote) { remote_ = remote; }
+  // Where DynamicRemoteStates find their targets (compiled on demand); without a library they
+  // fail when entered.
+  void setStateLibrary(StateLibrary* library) { library_ = library; }
+  // Called once when the run ends by itself (an end state of the top state, or its Failure),
+  // not after stop(). It runs on the thread that ended the run, inside the chart: report the
+  // result from it, but do not destroy the chart there.
+  void setFinishedCallback(std::function<void(const RunResult&)> f) { onFinished_ = std::move(f); }
 
   // Enters the top state. Inputs not given take their defaults for the profile; a required
   // input that has neither makes the top state fail.
@@ -81,6 +98,10 @@ public:
 
   // Posts an event; thread-safe. Processes it on the calling thread when its level is free.
   void post(Event event);
+  // Posts `event` as raised by the top state's active substate: the caller of a remote visit
+  // sends events to it this way. False if the top state has no active substate or no such
+  // event is known; an event that arrives after that substate was left is dropped.
+  bool postToActiveSubstate(std::string_view event, EventParameters params);
   // Installs a condition from user code (installConditionFor<E>); throws if it cannot.
   void installCondition(Instance& i, std::uint64_t generation, EventId event, const std::string& expression);
 
@@ -116,9 +137,13 @@ private:
             ParamValues& target, std::string& error);
   void startRun(Instance& i, std::uint64_t generation);
   void enterRemote(Instance& i, std::uint64_t generation);
+  void visitRemote(Instance& i, std::uint64_t generation, RemoteStates& via, const std::string& group,
+                   const std::string& state, const RemoteStates::Parameters& inputs);
+  void enterDynamic(Instance& i, std::uint64_t generation);
+  [[nodiscard]] std::string dynamicMismatch(const Instance& i, const StateSpec& target, const std::string& name) const;
+  RemoteStates& localVisits();
   void remoteFinished(Instance& i, std::uint64_t generation, const std::string& event,
                       std::vector<std::pair<std::string, Value>> outputs, const std::string& reason);
-  [[nodiscard]] std::string dynamicUnsupported(const Instance& parent, const SubstateSpec& sub) const;
   // Installs a condition for a visit of `i`; returns why it could not be installed ("" if it was).
   std::string addCondition(Instance& i, std::uint64_t generation, const ConditionSpec& spec);
   void drop(Level& level, const Event& e, const char* why);
@@ -133,6 +158,22 @@ private:
   const DatafieldSource* datafields_ = nullptr;
   ConditionService* conditions_ = nullptr;
   RemoteStates* remote_ = nullptr;
+  StateLibrary* library_ = nullptr;
+  std::function<void(const RunResult&)> onFinished_;
+
+  // Threads inside an outermost post(); the destructor waits for them (see ~Statechart).
+  std::atomic<int> posting_{0};
+  struct PostingGuard {
+    explicit PostingGuard(std::atomic<int>* c) : count(c) {
+      if (count != nullptr) count->fetch_add(1, std::memory_order_acq_rel);
+    }
+    ~PostingGuard() {
+      if (count != nullptr) count->fetch_sub(1, std::memory_order_acq_rel);
+    }
+    PostingGuard(const PostingGuard&) = delete;
+    PostingGuard& operator=(const PostingGuard&) = delete;
+    std::atomic<int>* count;
+  };
 
   mutable std::mutex resultMutex_;
   std::condition_variable resultChanged_;
@@ -142,6 +183,10 @@ private:
   // Declared last: destroyed first, so no run() or timer outlives the instances.
   TimerService timers_;
   WorkerPool pool_;
+  // Dynamic targets of groups that are not remote run here; destroyed before the pool, as
+  // their visits report into this chart's instances.
+  std::mutex localVisitsMutex_;
+  std::unique_ptr<VisitRunner> localVisits_;
 };
 
 }  // namespace scc::runtime

@@ -11,10 +11,13 @@
 
 #include "runtime/PluginLoader.h"
 #include "runtime/ProgramBuilder.h"
+#include "runtime/StateLibrary.h"
 #include "runtime/Statechart.h"
 #include "runtime/Trace.h"
 #include "scc/check/Validator.h"
 #include "scc/cli/Commands.h"
+#include "scc/cli/DistributedRun.h"
+#include "scc/cli/GroupPlugins.h"
 #include "scc/cli/Session.h"
 #include "scc/io/ValueCodec.h"
 #include "scc/resolve/Resolver.h"
@@ -41,48 +44,10 @@ const char* outcomeName(RunResult::Outcome o) {
   return "stopped";
 }
 
-bool hasUserCode(const fs::path& dir) {
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (e.path().extension() == ".cpp") return true;
-  }
-  return false;
-}
-
 // Loads --plugin files, then the plugin of every group the top state reaches.
 bool loadPlugins(const RunOptions& options, const std::vector<const model::Group*>& groups,
                  runtime::StateRegistry& registry) {
-  std::set<fs::path> loaded;
-  for (const std::string& p : options.plugins) {
-    std::string error;
-    if (!runtime::loadPlugin(p, registry, error)) {
-      std::cerr << "scc run: cannot load plugin '" << p << "': " << error << '\n';
-      return false;
-    }
-    loaded.insert(fs::weakly_canonical(p));
-  }
-  std::vector<fs::path> extra(options.pluginPaths.begin(), options.pluginPaths.end());
-  auto searchPath = runtime::pluginSearchPath(extra);
-  for (const model::Group* g : groups) {
-    auto found = runtime::findPlugin(g->name, g->dir, searchPath);
-    if (!found) {
-      if (hasUserCode(g->dir) && !registry.hasGroup(g->name)) {
-        std::cerr << "scc run: warning: group '" << g->name << "' has C++ user code but no plugin "
-                  << runtime::pluginFileName(g->name) << " was found (searched --plugin-path, SCC_PLUGIN_PATH, "
-                  << "scc's plugins and " << g->dir.string() << "); its states run with empty phases\n";
-      }
-      continue;
-    }
-    std::error_code ec;
-    if (!loaded.insert(fs::weakly_canonical(*found, ec)).second) continue;
-    std::string error;
-    if (!runtime::loadPlugin(*found, registry, error)) {
-      std::cerr << "scc run: cannot load plugin '" << found->string() << "' of group '" << g->name << "': " << error
-                << '\n';
-      return false;
-    }
-  }
-  return true;
+  return loadGroupPlugins("scc run", options.plugins, options.pluginPaths, groups, registry);
 }
 
 bool parseInputs(const RunOptions& options, const runtime::StateSpec& top,
@@ -169,7 +134,8 @@ int runRun(const RunOptions& options) {
   if (session.finish() != kExitOk) return kExitDiagnostics;
 
   runtime::StateRegistry registry;
-  if (!loadPlugins(options, resolve::dependencyClosure(session.workspace, {&group}), registry)) return kExitUsage;
+  std::vector<const model::Group*> closure = resolve::dependencyClosure(session.workspace, {&group});
+  if (!loadPlugins(options, closure, registry)) return kExitUsage;
 
   runtime::BuildOptions build;
   build.profile = options.profile.value_or("Root");
@@ -187,8 +153,26 @@ int runRun(const RunOptions& options) {
     if (!trace->ok()) return usageError("cannot write the trace to '" + *options.trace + "'");
   }
 
+  // DynamicRemoteStates compile their targets on demand from the same workspace and plugins.
+  runtime::StateLibrary library(session.workspace, build);
+  // Every group but the top state's runs in its own offerer process, unless --single-process.
+  std::unique_ptr<DistributedRun> distributed;
+  if (!options.singleProcess && closure.size() > 1) {
+    std::vector<std::string> others;
+    for (const model::Group* g : closure) {
+      if (g != &group) others.push_back(g->name);
+    }
+    distributed = DistributedRun::start(options, {resolve::packageRootOf(options.groupFile).string()}, others, error);
+    if (!distributed) {
+      std::cerr << "scc run: cannot start the offerers (use --single-process to run without them): " << error << '\n';
+      return kExitInternal;
+    }
+  }
+
   runtime::Statechart chart(*program);
   chart.setTrace(trace.get());
+  chart.setStateLibrary(&library);
+  if (distributed) chart.setRemoteStates(&distributed->remoteStates());
   std::thread signalWatcher([&chart, signals] {
     int sig = 0;
     sigwait(&signals, &sig);
@@ -201,6 +185,7 @@ int runRun(const RunOptions& options) {
   RunResult result = chart.wait(timeout);
   pthread_kill(signalWatcher.native_handle(), SIGUSR1);
   signalWatcher.join();
+  if (distributed) distributed->stop();  // no offerer outlives the run
 
   const std::string& top = (*program)->top()->name;
   printResult(result, top);

@@ -15,8 +15,8 @@
 namespace scc::fuzz {
 
 [[noreturn]] inline void violated(const char* what, std::string_view detail = {}) {
-  std::fprintf(stderr, "scc fuzz: property violated: %s\n%.*s\n", what, static_cast<int>(detail.size()),
-               detail.data());
+  std::fprintf(stderr, "scc fuzz: property violated: %s\n%.*s\n", what,
+               static_cast<int>(detail.size()), detail.data());
   std::abort();
 }
 
@@ -43,13 +43,15 @@ inline void checkValue(std::string_view json, const model::Type& type) {
   auto again = io::parseArmarXValue(armarx, type);
   if (!again || !(*again == *value)) {
     violated("the ArmarX encoding of a value does not read back as the same value",
-             std::string(json) + "\nwritten as\n" + armarx + "\n" + (again ? "" : again.error().message));
+             std::string(json) + "\nwritten as\n" + armarx + "\n" +
+                 (again ? "" : again.error().message));
   }
   std::string plain = io::encodePlainValue(*value);
   auto plainAgain = io::parseAnyValue(plain, type);
   if (!plainAgain || !(*plainAgain == *value)) {
     violated("the plain encoding of a value does not read back as the same value",
-             std::string(json) + "\nwritten as\n" + plain + "\n" + (plainAgain ? "" : plainAgain.error().message));
+             std::string(json) + "\nwritten as\n" + plain + "\n" +
+                 (plainAgain ? "" : plainAgain.error().message));
   }
 }
 
@@ -58,7 +60,8 @@ inline void checkCondition(std::string_view expression) {
   (void)model::parseDatafieldName(expression);
   auto term = model::parseConditionTerm(expression);
   if (!term) {
-    if (term.error().offset > expression.size()) violated("a condition error lies past the expression", expression);
+    if (term.error().offset > expression.size())
+      violated("a condition error lies past the expression", expression);
     return;
   }
   if (term->nodes.empty()) violated("a parsed condition has no nodes", expression);
@@ -73,7 +76,8 @@ inline void checkCondition(std::string_view expression) {
     }
   }
   for (const model::Literal& lit : term->literals) {
-    if (lit.args.size() != model::checkArity(lit.check)) violated("a literal with the wrong arity parsed", expression);
+    if (lit.args.size() != model::checkArity(lit.check))
+      violated("a literal with the wrong arity parsed", expression);
     if (lit.offset >= expression.size()) violated("a literal lies past the expression", expression);
     (void)model::checkKindName(lit.check);
     (void)lit.field.str();

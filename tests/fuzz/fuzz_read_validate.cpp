@@ -12,10 +12,13 @@
 //
 // Every input is read twice. In memory, with the readers called directly, where the results are
 // checked for properties that must always hold (a value the codec accepts reads back the same
-// after encoding; scc format's output is canonical and reads back; the JSON diagnostics parse).
-// And on disk as a workspace, because that is how the semantic rules see files: the single file
-// is placed into a fixed package with a group, a sibling state and a parent state that uses it
-// as a substate, and the whole package is validated.
+// after encoding, and the validator's fast path never accepts what the codec refuses; parsed
+// conditions are well-formed trees; scc format's output is canonical and reads back). And on
+// disk as a workspace, because that is how the semantic rules see files: the single file is
+// placed into a fixed package with a group, a sibling state and a parent state that uses it as
+// a substate, and the whole package is validated, with the options (--profile, the checks of
+// scc generate) picked by the input's last byte. Both passes check that every diagnostic points
+// into its file; the workspace's are printed as text, JSON and SARIF, and the JSON must parse.
 #include <unistd.h>
 
 #include <cstdint>
@@ -23,6 +26,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -135,18 +139,28 @@ void writeFile(const fs::path& path, std::string_view contents) {
 // Empties a folder without removing it.
 void clearFolder(const fs::path& dir) {
   std::error_code ec;
-  for (const auto& item : fs::directory_iterator(dir, ec)) fs::remove_all(item.path(), ec);
+  for (const auto& item : fs::directory_iterator(dir, ec))
+    fs::remove_all(item.path(), ec);
 }
 
 std::string xmlEscape(std::string_view text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -156,8 +170,8 @@ std::string xmlEscape(std::string_view text) {
 bool safeFileName(std::string_view name) {
   if (name.empty() || name.size() > 64 || name[0] == '.') return false;
   for (char c : name) {
-    bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-              c == '-' || c == '.';
+    bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+              c == '_' || c == '-' || c == '.';
     if (!ok) return false;
   }
   return true;
@@ -174,24 +188,29 @@ std::string groupFile(const std::vector<std::string>& stateFiles) {
 </Configuration>
 	</Configurations>
 )x";
-  for (const std::string& f : stateFiles) out += "\t<State filename=\"" + xmlEscape(f) + "\" visibility=\"public\"/>\n";
+  for (const std::string& f : stateFiles)
+    out += "\t<State filename=\"" + xmlEscape(f) + "\" visibility=\"public\"/>\n";
   return out + "</StatechartGroup>\n";
 }
 
 // A state that uses `sub` (when it was read) and Child as substates, so that the rules on
 // substates, transitions, mappings and required inputs look at the fuzzed state from outside.
 std::string parentFile(const scc::model::State* sub) {
-  const scc::model::Parameter* in = sub != nullptr && !sub->inputs.empty() ? &sub->inputs.front() : nullptr;
-  const scc::model::Parameter* outp = sub != nullptr && !sub->outputs.empty() ? &sub->outputs.front() : nullptr;
+  const scc::model::Parameter* in =
+      sub != nullptr && !sub->inputs.empty() ? &sub->inputs.front() : nullptr;
+  const scc::model::Parameter* outp =
+      sub != nullptr && !sub->outputs.empty() ? &sub->outputs.front() : nullptr;
   std::string inType = in != nullptr ? xmlEscape(in->type) : "::armarx::IntVariantData";
   std::string outType = outp != nullptr ? xmlEscape(outp->type) : "::armarx::FloatVariantData";
   std::string s = R"x(<?xml version="1.0" encoding="utf-8"?>
 <State version="1.2" name="Parent" uuid="5CC0F022-0000-4000-8000-0000000000C2" width="800" height="600" type="Normal State">
 	<InputParameters>
-		<Parameter name="pin" type=")x" + inType + R"x(" optional="no"/>
+		<Parameter name="pin" type=")x" +
+                  inType + R"x(" optional="no"/>
 	</InputParameters>
 	<OutputParameters>
-		<Parameter name="pout" type=")x" + outType + R"x(" optional="no"/>
+		<Parameter name="pout" type=")x" +
+                  outType + R"x(" optional="no"/>
 	</OutputParameters>
 	<LocalParameters/>
 	<Substates>
@@ -203,11 +222,13 @@ std::string parentFile(const scc::model::State* sub) {
     s += "\t\t<LocalState name=\"Fuzzed\" refuuid=\"" + xmlEscape(sub->uuid) +
          "\" left=\"10\" top=\"200\" boundingSquareSize=\"100\"/>\n";
   }
-  s += "\t</Substates>\n\t<Events>\n\t\t<Event name=\"Success\"/>\n\t\t<Event name=\"Failure\"/>\n\t</Events>\n";
+  s += "\t</Substates>\n\t<Events>\n\t\t<Event name=\"Success\"/>\n\t\t<Event "
+       "name=\"Failure\"/>\n\t</Events>\n";
   std::string first = sub != nullptr ? "Fuzzed" : "Child";
   s += "\t<StartState substateName=\"" + first + "\">\n\t\t<ParameterMappings>\n";
   if (in != nullptr) {
-    s += "\t\t\t<ParameterMapping sourceType=\"Parent\" from=\"pin\" to=\"" + xmlEscape(in->name) + "\"/>\n";
+    s += "\t\t\t<ParameterMapping sourceType=\"Parent\" from=\"pin\" to=\"" + xmlEscape(in->name) +
+         "\"/>\n";
   }
   s += "\t\t</ParameterMappings>\n\t</StartState>\n\t<Transitions>\n";
   s += R"x(		<Transition from="Child" to="Success" eventName="Success">
@@ -224,11 +245,13 @@ std::string parentFile(const scc::model::State* sub) {
     for (const std::string& event : sub->raisableEvents()) {
       if (++n > 16) break;
       std::string to = n % 2 == 1 ? "Child" : "Success";
-      s += "\t\t<Transition from=\"Fuzzed\" to=\"" + to + "\" eventName=\"" + xmlEscape(event) + "\">\n";
+      s += "\t\t<Transition from=\"Fuzzed\" to=\"" + to + "\" eventName=\"" + xmlEscape(event) +
+           "\">\n";
       s += "\t\t\t<ParameterMappings>\n";
       if (to == "Child") {
         s += "\t\t\t\t<ParameterMapping sourceType=\"Value\" to=\"target\" "
-             "value='{\"type\":\"::armarx::SingleVariantBase\",\"variant\":{\"typeName\":\"::armarx::"
+             "value='{\"type\":\"::armarx::SingleVariantBase\",\"variant\":{\"typeName\":\"::"
+             "armarx::"
              "Vector3Base\",\"value\":{\"x\":1,\"y\":2,\"z\":3}}}'/>\n";
         if (outp != nullptr) {
           s += "\t\t\t\t<ParameterMapping sourceType=\"Output\" from=\"" + xmlEscape(outp->name) +
@@ -252,9 +275,11 @@ std::string parentFile(const scc::model::State* sub) {
 
 // A diagnostic points into its file: a line that exists, a column on that line (or just past
 // its end, as for a file that ends early).
-void checkLocation(const scc::SourceManager& sources, scc::SourceLoc loc, const std::string& message) {
+void checkLocation(const scc::SourceManager& sources, scc::SourceLoc loc,
+                   const std::string& message) {
   if (!loc.valid() || !loc.hasLine()) return;
-  if (loc.file >= sources.fileCount()) violated("a diagnostic names a file that was never added", message);
+  if (loc.file >= sources.fileCount())
+    violated("a diagnostic names a file that was never added", message);
   scc::SourceLoc end = sources.locationOf(loc.file, sources.contents(loc.file).size());
   if (loc.line > end.line) {
     violated("a diagnostic points past the last line of its file",
@@ -262,15 +287,16 @@ void checkLocation(const scc::SourceManager& sources, scc::SourceLoc loc, const 
   }
   if (loc.column > sources.lineText(loc.file, loc.line).size() + 2) {
     violated("a diagnostic points past the end of its line",
-             sources.path(loc.file) + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) + ": " +
-                 message);
+             sources.path(loc.file) + ":" + std::to_string(loc.line) + ":" +
+                 std::to_string(loc.column) + ": " + message);
   }
 }
 
 void printAll(const scc::DiagnosticEngine& diags) {
   for (const scc::Diagnostic& d : diags.all()) {
     checkLocation(diags.sources(), d.loc, d.message);
-    for (const scc::DiagnosticNote& n : d.notes) checkLocation(diags.sources(), n.loc, n.message);
+    for (const scc::DiagnosticNote& n : d.notes)
+      checkLocation(diags.sources(), n.loc, n.message);
   }
   std::ostringstream text;
   scc::TextOptions options;
@@ -280,10 +306,12 @@ void printAll(const scc::DiagnosticEngine& diags) {
   scc::printText(text, diags, options);
   std::ostringstream json;
   scc::printJson(json, diags);
-  if (!nlohmann::json::accept(json.str())) violated("--diagnostics-format=json printed invalid JSON", json.str());
+  if (!nlohmann::json::accept(json.str()))
+    violated("--diagnostics-format=json printed invalid JSON", json.str());
   std::ostringstream sarif;
   scc::printSarif(sarif, diags, SCC_VERSION);
-  if (!nlohmann::json::accept(sarif.str())) violated("--diagnostics-format=sarif printed invalid JSON", sarif.str());
+  if (!nlohmann::json::accept(sarif.str()))
+    violated("--diagnostics-format=sarif printed invalid JSON", sarif.str());
 }
 
 void checkDefaults(const std::vector<scc::model::Parameter>& params) {
@@ -308,7 +336,8 @@ std::shared_ptr<scc::model::State> readInMemory(std::string_view text, std::stri
     scc::model::ProfileTree tree;
     if (scc::io::readProfiles(file, sources, diags, tree)) {
       (void)scc::io::writeProfiles(tree);
-      for (const std::string& p : tree.names()) (void)tree.lineage(p);
+      for (const std::string& p : tree.names())
+        (void)tree.lineage(p);
     }
   } else {
     state = scc::io::readState(file, sources, diags);
@@ -316,7 +345,8 @@ std::shared_ptr<scc::model::State> readInMemory(std::string_view text, std::stri
       checkDefaults(state->inputs);
       checkDefaults(state->outputs);
       checkDefaults(state->locals);
-      for (const scc::model::Condition& c : state->conditions) scc::fuzz::checkCondition(c.expression);
+      for (const scc::model::Condition& c : state->conditions)
+        scc::fuzz::checkCondition(c.expression);
       (void)state->raisableEvents();
     }
   }
@@ -331,11 +361,13 @@ std::shared_ptr<scc::model::State> readInMemory(std::string_view text, std::stri
       scc::printText(why, diags2, scc::TextOptions{});
       violated("scc format wrote a file it cannot read back", *canonical + "\n" + why.str());
     }
-    if (*twice != *canonical) violated("scc format is not idempotent", *canonical + "\n----\n" + *twice);
+    if (*twice != *canonical)
+      violated("scc format is not idempotent", *canonical + "\n----\n" + *twice);
   }
   for (const scc::Diagnostic& d : diags.all()) {
     checkLocation(sources, d.loc, d.message);
-    for (const scc::DiagnosticNote& n : d.notes) checkLocation(sources, n.loc, n.message);
+    for (const scc::DiagnosticNote& n : d.notes)
+      checkLocation(sources, n.loc, n.message);
   }
   // The workspace pass prints in every format; text is enough here (JSON and SARIF are slow).
   std::ostringstream printed;
@@ -359,14 +391,24 @@ void validatePackage(unsigned variant) {
   std::vector<const scc::model::Group*> groups = ws.groupsUnder(f.package);
   scc::check::ValidateOptions options;
   switch (variant % 4) {
-    case 1: options.profile = "Armar3Simulation"; break;
-    case 2: options.profile = "TEOSimulation"; break;
-    case 3: options.profile = "NoSuchProfile"; break;
-    default: break;
+    case 1:
+      options.profile = "Armar3Simulation";
+      break;
+    case 2:
+      options.profile = "TEOSimulation";
+      break;
+    case 3:
+      options.profile = "NoSuchProfile";
+      break;
+    default:
+      break;
   }
   options.generatedCodeOnly = (variant & 4U) != 0;
   scc::check::validate(ws, groups, options);
   printAll(diags);
+  // SCC_FUZZ_PRINT=1 shows what scc validate would print, to see what an input reaches.
+  static const bool show = std::getenv("SCC_FUZZ_PRINT") != nullptr;
+  if (show) scc::printText(std::cerr, diags, scc::TextOptions{});
 }
 
 struct Section {
@@ -381,7 +423,8 @@ std::vector<Section> splitBundle(std::string_view data) {
     std::size_t nameEnd = data.find('\n', at + 1);
     if (nameEnd == std::string_view::npos) break;
     std::size_t next = data.find('\x01', nameEnd + 1);
-    std::string_view contents = data.substr(nameEnd + 1, next == std::string_view::npos ? std::string_view::npos : next - nameEnd - 1);
+    std::string_view contents = data.substr(
+        nameEnd + 1, next == std::string_view::npos ? std::string_view::npos : next - nameEnd - 1);
     std::string name(data.substr(at + 1, nameEnd - at - 1));
     if (!safeFileName(name)) name = "f" + std::to_string(out.size()) + ".xml";
     out.push_back({name, contents});
@@ -407,7 +450,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
       auto state = readInMemory(data, "Fuzzed.xml");
       // Named after the state, when it can be, so that the group's naming rule passes and the
       // other rules are reached.
-      std::string file = state && safeFileName(state->name + ".xml") ? state->name + ".xml" : "Fuzzed.xml";
+      std::string file =
+          state && safeFileName(state->name + ".xml") ? state->name + ".xml" : "Fuzzed.xml";
       if (file == "Child.xml" || file == "Parent.xml") file = "Fuzzed.xml";
       writeFile(f.group / file, data);
       writeFile(f.group / "Child.xml", kChild);

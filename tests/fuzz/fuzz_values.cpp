@@ -20,9 +20,12 @@ scc::model::Type typeFor(int index) {
   using scc::model::TypeKind;
   auto single = static_cast<TypeKind>(static_cast<int>(TypeKind::Bool) + index % kSingles);
   switch (index / kSingles) {
-    case 0: return scc::model::Type::single(single);
-    case 1: return scc::model::Type{TypeKind::List, single};
-    default: return scc::model::Type{TypeKind::Map, single};
+    case 0:
+      return scc::model::Type::single(single);
+    case 1:
+      return scc::model::Type{TypeKind::List, single};
+    default:
+      return scc::model::Type{TypeKind::Map, single};
   }
 }
 
@@ -40,8 +43,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
     // A type that parses is named the same by both of its names.
     scc::model::Type type = scc::model::Type::parse(text);
     if (type.valid()) {
-      if (scc::model::Type::parse(type.iceId()) != type) scc::fuzz::violated("a type's Ice id does not parse back", text);
-      if (scc::model::Type::parse(type.docName()) != type) scc::fuzz::violated("a type's short name does not parse back", text);
+      if (scc::model::Type::parse(type.iceId()) != type)
+        scc::fuzz::violated("a type's Ice id does not parse back", text);
+      if (scc::model::Type::parse(type.docName()) != type)
+        scc::fuzz::violated("a type's short name does not parse back", text);
     }
   }
   return 0;

@@ -1,0 +1,89 @@
+#include "scc/cli/DistributedRun.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "runtime/ice/IceRemoteStates.h"
+#include "runtime/ice/IceSetup.h"
+#include "runtime/ice/LocalLocator.h"
+#include "runtime/ice/OffererLauncher.h"
+
+namespace scc::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+// scc-offerer next to this scc (build tree and installation alike), unless SCC_OFFERER says.
+std::string offererProgram() {
+  if (const char* env = std::getenv("SCC_OFFERER"); env != nullptr && *env != '\0') return env;
+  std::error_code ec;
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return (self.parent_path() / "scc-offerer").string();
+}
+
+class IceDistributedRun : public DistributedRun {
+public:
+  IceDistributedRun(const RunOptions& options, const std::vector<std::string>& packageRoots,
+                    const std::vector<std::string>& groups)
+      : communicator_(wire::makeCommunicator()),
+        locator_(std::make_unique<wire::LocalLocator>(communicator_)),
+        groups_(groups) {
+    communicator_->setDefaultLocator(
+        Ice::uncheckedCast<Ice::LocatorPrx>(communicator_->stringToProxy(locator_->proxy())));
+    std::vector<std::string> command{offererProgram()};
+    for (const std::string& p : options.paths.packagePath) command.insert(command.end(), {"--package-path", p});
+    for (const std::string& p : packageRoots) command.insert(command.end(), {"--package-path", p});
+    if (options.paths.noDefaultPackagePath) command.emplace_back("--no-default-package-path");
+    if (options.profile) command.insert(command.end(), {"--profile", *options.profile});
+    for (const std::string& p : options.plugins) command.insert(command.end(), {"--plugin", p});
+    for (const std::string& p : options.pluginPaths) command.insert(command.end(), {"--plugin-path", p});
+    command.push_back("--Ice.Default.Locator=" + locator_->proxy());
+    launcher_ = std::make_unique<wire::OffererLauncher>(communicator_, *locator_, std::move(command));
+    launcher_->onRestart([](const std::string& group, const std::string& why) {
+      std::cerr << "scc run: the offerer of group '" << group << "' " << why << "; restarted it\n";
+    });
+    remote_ = std::make_unique<wire::IceRemoteStates>(communicator_, std::set<std::string>(groups.begin(), groups.end()));
+  }
+  ~IceDistributedRun() override { stop(); }
+
+  bool startAll(std::string& error) {
+    for (const std::string& g : groups_) {
+      if (!launcher_->start(g, std::chrono::seconds(20), error)) return false;
+    }
+    return true;
+  }
+  runtime::RemoteStates& remoteStates() override { return *remote_; }
+  void stop() override {
+    if (stopped_) return;
+    stopped_ = true;
+    remote_.reset();  // breaks visits still open (their onBreak runs in the offerers)
+    launcher_->stopAll();
+    launcher_.reset();
+    locator_.reset();
+    communicator_->destroy();
+  }
+
+private:
+  std::shared_ptr<Ice::Communicator> communicator_;
+  std::unique_ptr<wire::LocalLocator> locator_;
+  std::unique_ptr<wire::OffererLauncher> launcher_;
+  std::unique_ptr<wire::IceRemoteStates> remote_;
+  std::vector<std::string> groups_;
+  bool stopped_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<DistributedRun> DistributedRun::start(const RunOptions& options,
+                                                      const std::vector<std::string>& packageRoots,
+                                                      const std::vector<std::string>& remoteGroups, std::string& error) {
+  auto run = std::make_unique<IceDistributedRun>(options, packageRoots, remoteGroups);
+  if (!run->startAll(error)) return nullptr;  // the destructor stops those that started
+  return run;
+}
+
+}  // namespace scc::cli

@@ -1,0 +1,27 @@
+#pragma once
+// scc run's distributed mode (DESIGN.md: groups are units of distribution): the top state's
+// group runs in scc run itself; every other group the top state reaches (transitively) runs in
+// its own RemoteStateOfferer process, started here, found through a locator served here, and
+// restarted when it dies. Destroying it breaks open visits and stops every offerer.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/RemoteStates.h"
+#include "scc/cli/Commands.h"
+
+namespace scc::cli {
+
+class DistributedRun {
+public:
+  // Starts the offerers of `remoteGroups` and waits until each answers; null with `error` if
+  // one cannot be started (those already started are stopped).
+  static std::unique_ptr<DistributedRun> start(const RunOptions& options, const std::vector<std::string>& packageRoots,
+                                               const std::vector<std::string>& remoteGroups, std::string& error);
+  virtual ~DistributedRun() = default;
+  virtual runtime::RemoteStates& remoteStates() = 0;
+  // Stops the offerers (idempotent; the destructor does it too).
+  virtual void stop() = 0;
+};
+
+}  // namespace scc::cli

@@ -1,0 +1,58 @@
+#include "scc/cli/GroupPlugins.h"
+
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "runtime/PluginLoader.h"
+
+namespace scc::cli {
+namespace fs = std::filesystem;
+
+namespace {
+bool hasUserCode(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.path().extension() == ".cpp") return true;
+  }
+  return false;
+}
+}  // namespace
+
+bool loadGroupPlugins(const std::string& who, const std::vector<std::string>& plugins,
+                      const std::vector<std::string>& pluginPaths, const std::vector<const model::Group*>& groups,
+                      runtime::StateRegistry& registry) {
+  std::set<fs::path> loaded;
+  for (const std::string& p : plugins) {
+    std::string error;
+    if (!runtime::loadPlugin(p, registry, error)) {
+      std::cerr << who << ": cannot load plugin '" << p << "': " << error << '\n';
+      return false;
+    }
+    loaded.insert(fs::weakly_canonical(p));
+  }
+  std::vector<fs::path> extra(pluginPaths.begin(), pluginPaths.end());
+  auto searchPath = runtime::pluginSearchPath(extra);
+  for (const model::Group* g : groups) {
+    auto found = runtime::findPlugin(g->name, g->dir, searchPath);
+    if (!found) {
+      if (hasUserCode(g->dir) && !registry.hasGroup(g->name)) {
+        std::cerr << who << ": warning: group '" << g->name << "' has C++ user code but no plugin "
+                  << runtime::pluginFileName(g->name) << " was found (searched --plugin-path, SCC_PLUGIN_PATH, "
+                  << "scc's plugins and " << g->dir.string() << "); its states run with empty phases\n";
+      }
+      continue;
+    }
+    std::error_code ec;
+    if (!loaded.insert(fs::weakly_canonical(*found, ec)).second) continue;
+    std::string error;
+    if (!runtime::loadPlugin(*found, registry, error)) {
+      std::cerr << who << ": cannot load plugin '" << found->string() << "' of group '" << g->name << "': " << error
+                << '\n';
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace scc::cli
