@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <system_error>
 
 namespace scc {
@@ -80,14 +81,28 @@ bool writeFileIfChanged(const fs::path& path, const std::string& contents, std::
   std::string ignored;
   if (auto existing = readFile(path, ignored); existing && *existing == contents) return true;
   std::error_code ec;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  // A symlink stays a symlink: the file it points to is rewritten (callers that must stay
+  // inside a folder check the resolved path, see isWithin).
+  fs::path target = path;
+  bool link = fs::is_symlink(fs::symlink_status(path, ec));  // a file that is not there yet: no link
+  ec.clear();
+  if (link) target = fs::canonical(path, ec);
   if (ec) {
-    error = "cannot create folder " + path.parent_path().string() + ": " + ec.message();
+    error = "cannot resolve the symbolic link " + path.string() + ": " + ec.message();
     return false;
   }
+  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  if (ec) {
+    error = "cannot create folder " + target.parent_path().string() + ": " + ec.message();
+    return false;
+  }
+  // The rewritten file keeps the permissions the user gave the old one.
+  std::optional<fs::perms> perms;
+  if (auto st = fs::status(target, ec); !ec && fs::exists(st)) perms = st.permissions();
+  ec.clear();
   // Write to a temporary file and rename, so a crash never leaves a half-written file.
-  fs::path tmp = path;
-  tmp += ".scc-tmp";
+  fs::path tmp = target;
+  tmp += ".scc-tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
@@ -96,10 +111,12 @@ bool writeFileIfChanged(const fs::path& path, const std::string& contents, std::
       return false;
     }
   }
-  fs::rename(tmp, path, ec);
+  if (perms) fs::permissions(tmp, *perms, ec);  // best effort: a file we could write keeps working
+  ec.clear();
+  fs::rename(tmp, target, ec);
   if (ec) {
     fs::remove(tmp, ec);
-    error = "cannot replace " + path.string() + ": " + ec.message();
+    error = "cannot replace " + target.string() + ": " + ec.message();
     return false;
   }
   if (wrote != nullptr) *wrote = true;
