@@ -1,7 +1,10 @@
 // scc generate: typed C++ wrappers, user-code skeletons and the plugin entry of groups.
+#include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <thread>
 
 #include "scc/check/Validator.h"
 #include "scc/cli/Commands.h"
@@ -15,16 +18,16 @@ namespace fs = std::filesystem;
 namespace {
 
 struct WriteCounts {
-  int written = 0;
-  int unchanged = 0;
+  std::atomic<int> written{0};
+  std::atomic<int> unchanged{0};
 };
 
-bool writeInside(const fs::path& root, const gen::GeneratedFile& file, Session& session, bool neverOverwrite,
-                 WriteCounts& counts) {
+bool writeInside(const fs::path& root, const gen::GeneratedFile& file, Session& session,
+                 bool neverOverwrite, WriteCounts& counts) {
   fs::path dest = root / file.path;
-  SourceLoc where{session.sources.addPath(dest.string()), 0, 0, 0};
+  auto where = [&] { return SourceLoc{session.sources.addPath(dest.string()), 0, 0, 0}; };
   if (!isWithin(root, dest)) {
-    session.diags.report(Rule::GenerateOutsideOutput, where,
+    session.diags.report(Rule::GenerateOutsideOutput, where(),
                          "refusing to write outside '" + root.string() + "'");
     return false;
   }
@@ -33,11 +36,12 @@ bool writeInside(const fs::path& root, const gen::GeneratedFile& file, Session& 
   std::string error;
   bool wrote = false;
   if (!writeFileIfChanged(dest, file.contents, error, &wrote)) {
-    session.diags.report(Rule::GenerateWriteFailed, where, error);
+    session.diags.report(Rule::GenerateWriteFailed, where(), error);
     return false;
   }
   (wrote ? counts.written : counts.unchanged)++;
-  if (wrote && neverOverwrite) std::cerr << "scc generate: wrote skeleton " << dest.string() << '\n';
+  if (wrote && neverOverwrite)
+    std::cerr << "scc generate: wrote skeleton " << dest.string() << '\n';
   return true;
 }
 
@@ -53,16 +57,21 @@ std::string escapeMake(const std::string& path) {
 
 // "<first output>: <every XML file the group's code depends on>": Ninja and CMake need one
 // target per depfile; the other outputs are written by the same command.
-void writeDepfile(const std::string& path, const fs::path& outDir, const std::vector<const model::Group*>& groups,
-                  Session& session) {
+void writeDepfile(const std::string& path, const fs::path& outDir,
+                  const std::vector<const model::Group*>& groups, Session& session) {
   std::string rule;
   for (const model::Group* g : groups) {
-    if (rule.empty()) rule = escapeMake(fs::absolute(outDir / g->name / (g->name + "Plugin.generated.cpp")).string()) + ":";
-    for (const fs::path& p : gen::generationInputs(session.workspace, *g)) rule += " " + escapeMake(fs::absolute(p).string());
+    if (rule.empty())
+      rule =
+          escapeMake(fs::absolute(outDir / g->name / (g->name + "Plugin.generated.cpp")).string()) +
+          ":";
+    for (const fs::path& p : gen::generationInputs(session.workspace, *g))
+      rule += " " + escapeMake(fs::absolute(p).string());
   }
   std::string error;
   if (!writeFileIfChanged(path, rule + "\n", error)) {
-    session.diags.report(Rule::GenerateWriteFailed, SourceLoc{session.sources.addPath(path), 0, 0, 0}, error);
+    session.diags.report(Rule::GenerateWriteFailed,
+                         SourceLoc{session.sources.addPath(path), 0, 0, 0}, error);
   }
 }
 
@@ -90,7 +99,8 @@ int runGenerate(const GenerateOptions& options) {
   session.workspace.load();
   std::vector<const model::Group*> groups;
   std::map<fs::path, const model::Group*> byFile;  // one canonical path per group, not per argument
-  for (const auto& g : session.workspace.groups()) byFile.emplace(fs::weakly_canonical(g->file), g.get());
+  for (const auto& g : session.workspace.groups())
+    byFile.emplace(fs::weakly_canonical(g->file), g.get());
   for (const std::string& f : options.groupFiles) {
     auto it = byFile.find(fs::weakly_canonical(f));
     if (it == byFile.end()) return session.finish() == kExitOk ? kExitUsage : kExitDiagnostics;
@@ -104,27 +114,29 @@ int runGenerate(const GenerateOptions& options) {
 
   if (options.listInputs) {
     for (const model::Group* g : groups) {
-      for (const fs::path& p : gen::generationInputs(session.workspace, *g)) std::cout << p.string() << '\n';
+      for (const fs::path& p : gen::generationInputs(session.workspace, *g))
+        std::cout << p.string() << '\n';
     }
     return session.finish();
   }
 
-  fs::path templatesDir = options.templates ? fs::path(*options.templates) : gen::defaultTemplatesDir();
+  fs::path templatesDir =
+      options.templates ? fs::path(*options.templates) : gen::defaultTemplatesDir();
   auto templates = gen::TemplateSet::load(templatesDir, session.sources, session.diags);
   if (!templates) return session.finish();
 
   fs::path outDir = options.outDir;
   WriteCounts counts;
-  for (const model::Group* g : groups) {
-    fs::path userCode = options.skeletons ? fs::path(*options.skeletons)
-                                          : (options.userCode ? fs::path(*options.userCode) : g->dir);
+  auto generate = [&](const model::Group& g, const gen::TemplateSet& set) {
+    fs::path userCode = options.skeletons
+                            ? fs::path(*options.skeletons)
+                            : (options.userCode ? fs::path(*options.userCode) : g.dir);
     if (options.skeletons && !options.listOutputs) {
-      for (const gen::GeneratedFile& f : gen::skeletonFiles(*g, *templates)) {
+      for (const gen::GeneratedFile& f : gen::skeletonFiles(g, set))
         writeInside(userCode, f, session, true, counts);
-      }
     }
-    auto files = gen::generateGroup(session.workspace, *g, userCode, *templates, session.diags);
-    if (!files) continue;
+    auto files = gen::generateGroup(session.workspace, g, userCode, set, session.diags);
+    if (!files) return;
     for (const gen::GeneratedFile& f : *files) {
       if (options.listOutputs) {
         std::cout << (outDir / f.path).string() << '\n';
@@ -132,11 +144,39 @@ int runGenerate(const GenerateOptions& options) {
         writeInside(outDir, f, session, false, counts);
       }
     }
+  };
+  // Groups are independent: rendered and written on every core (kainjow's templates are not
+  // documented as thread-safe, so each thread renders with its own copy). Diagnostics are
+  // sorted when printed, so the output does not depend on the order.
+  unsigned threads = std::min<unsigned>(std::max(1U, std::thread::hardware_concurrency()),
+                                        static_cast<unsigned>(groups.size()));
+  if (options.listOutputs || threads < 2) {
+    for (const model::Group* g : groups)
+      generate(*g, *templates);
+  } else {
+    std::vector<std::unique_ptr<gen::TemplateSet>> sets;
+    for (unsigned t = 1; t < threads; ++t) {
+      sets.push_back(gen::TemplateSet::load(templatesDir, session.sources, session.diags));
+      if (!sets.back()) return session.finish();  // the files changed since the first load
+    }
+    std::atomic<std::size_t> next{0};
+    auto work = [&](const gen::TemplateSet& set) {
+      for (std::size_t k = next++; k < groups.size(); k = next++)
+        generate(*groups[k], set);
+    };
+    std::vector<std::thread> pool;
+    for (const auto& set : sets)
+      pool.emplace_back(work, std::cref(*set));
+    work(*templates);
+    for (std::thread& t : pool)
+      t.join();
   }
-  if (options.depfile && !options.listOutputs && !session.diags.hasErrors()) writeDepfile(*options.depfile, outDir, groups, session);
+  if (options.depfile && !options.listOutputs && !session.diags.hasErrors())
+    writeDepfile(*options.depfile, outDir, groups, session);
   int status = session.finish();
   if (!options.listOutputs && status == kExitOk) {
-    std::cerr << "scc generate: " << counts.written << " written, " << counts.unchanged << " unchanged\n";
+    std::cerr << "scc generate: " << counts.written << " written, " << counts.unchanged
+              << " unchanged\n";
   }
   return status;
 }

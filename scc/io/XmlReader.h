@@ -23,12 +23,19 @@ void prepareReaders();
 // the place that asked for the file) and returns nullopt.
 std::optional<FileId> loadFile(const std::filesystem::path& path, SourceManager& sources,
                                DiagnosticEngine& diags, SourceLoc from = {});
+// The same, except that a file that does not exist is not reported: `missing` says so, for a
+// caller that reports it its own way (saves looking the path up first with isMissing).
+std::optional<FileId> loadFile(const std::filesystem::path& path, SourceManager& sources,
+                               DiagnosticEngine& diags, SourceLoc from, bool& missing);
 
 // Parse + schema + model. Null when the file is not a valid state/group file.
-std::shared_ptr<model::State> readState(FileId file, const SourceManager& sources, DiagnosticEngine& diags);
-std::unique_ptr<model::Group> readGroup(FileId file, const SourceManager& sources, DiagnosticEngine& diags);
+std::shared_ptr<model::State> readState(FileId file, const SourceManager& sources,
+                                        DiagnosticEngine& diags);
+std::unique_ptr<model::Group> readGroup(FileId file, const SourceManager& sources,
+                                        DiagnosticEngine& diags);
 // Adds the file's profiles to `tree`; false on error.
-bool readProfiles(FileId file, const SourceManager& sources, DiagnosticEngine& diags, model::ProfileTree& tree);
+bool readProfiles(FileId file, const SourceManager& sources, DiagnosticEngine& diags,
+                  model::ProfileTree& tree);
 
 // The root element's name without reporting anything; nullopt if the text is not XML.
 std::optional<std::string> rootElementName(FileId file, const SourceManager& sources);

@@ -1,8 +1,8 @@
 #include "scc/resolve/Workspace.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <atomic>
+#include <cstdlib>
 #include <deque>
 #include <exception>
 #include <mutex>
@@ -41,7 +41,8 @@ void Workspace::addSearchRoot(const fs::path& root) {
   if (std::find(roots_.begin(), roots_.end(), normal) == roots_.end()) roots_.push_back(normal);
 }
 
-void Workspace::scan(const fs::path& root, std::vector<fs::path>& groupFiles, std::vector<fs::path>& profileFiles) {
+void Workspace::scan(const fs::path& root, std::vector<fs::path>& groupFiles,
+                     std::vector<fs::path>& profileFiles) {
   // Earlier roots take precedence (like PATH); within a root the order is sorted, so that
   // results never depend on the order the file system lists folders in.
   std::size_t firstGroup = groupFiles.size();
@@ -63,7 +64,8 @@ void Workspace::scanUnsorted(const fs::path& root, std::vector<fs::path>& groupF
                   "package path entry '" + root.string() + "' is not a folder or a group file");
     return;
   }
-  auto it = fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied, ec);
+  auto it =
+      fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied, ec);
   for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     const fs::path& p = it->path();
     std::string name = p.filename().string();
@@ -85,7 +87,8 @@ void Workspace::scanUnsorted(const fs::path& root, std::vector<fs::path>& groupF
 void Workspace::load() {
   std::vector<fs::path> groupFiles;
   std::vector<fs::path> profileFiles;
-  for (const fs::path& root : roots_) scan(root, groupFiles, profileFiles);
+  for (const fs::path& root : roots_)
+    scan(root, groupFiles, profileFiles);
 
   // The same file reached through two roots is one group.
   std::set<fs::path> seen;
@@ -96,7 +99,8 @@ void Workspace::load() {
   };
   for (const fs::path& p : profileFiles) {
     if (!firstTime(p)) continue;
-    if (auto file = io::loadFile(p, sources_, diags_)) io::readProfiles(*file, sources_, diags_, profiles_);
+    if (auto file = io::loadFile(p, sources_, diags_))
+      io::readProfiles(*file, sources_, diags_, profiles_);
   }
   std::vector<fs::path> toLoad;
   for (const fs::path& p : groupFiles) {
@@ -108,7 +112,8 @@ void Workspace::load() {
 
 unsigned Workspace::loadThreads() const {
   if (loadThreads_ != 0) return loadThreads_;
-  if (const char* e = std::getenv("SCC_EXPERIMENT_THREADS")) return static_cast<unsigned>(std::atoi(e));  // EXPERIMENT
+  if (const char* e = std::getenv("SCC_EXPERIMENT_THREADS"))
+    return static_cast<unsigned>(std::atoi(e));  // EXPERIMENT
   return std::clamp(std::thread::hardware_concurrency(), 1U, 8U);
 }
 
@@ -152,7 +157,8 @@ void parallelFor(std::size_t count, unsigned threads, const Task& task) {
     }
   }
   work(0);
-  for (std::thread& t : pool) t.join();
+  for (std::thread& t : pool)
+    t.join();
   if (error) std::rethrow_exception(error);
 }
 
@@ -198,7 +204,8 @@ void Workspace::loadGroups(const std::vector<fs::path>& files) {
   const unsigned threads = loadThreads();
   io::prepareReaders();
   std::deque<DiagnosticEngine> threadDiags;
-  for (unsigned i = 0; i < threads; ++i) threadDiags.emplace_back(sources_);
+  for (unsigned i = 0; i < threads; ++i)
+    threadDiags.emplace_back(sources_);
   auto recording = [&](DiagRange& range, unsigned worker, const auto& work) {
     DiagnosticEngine& d = threadDiags[worker];
     range.engine = &d;
@@ -212,7 +219,8 @@ void Workspace::loadGroups(const std::vector<fs::path>& files) {
     GroupJob& job = groupJobs[i];
     job.path = files[i];
     recording(job.diags, worker, [&](DiagnosticEngine& d) {
-      if (auto file = io::loadFile(job.path, sources_, d)) job.group = io::readGroup(*file, sources_, d);
+      if (auto file = io::loadFile(job.path, sources_, d))
+        job.group = io::readGroup(*file, sources_, d);
     });
   });
 
@@ -223,16 +231,15 @@ void Workspace::loadGroups(const std::vector<fs::path>& files) {
   parallelFor(stateJobs.size(), threads, [&](std::size_t i, unsigned worker) {
     StateJob& job = stateJobs[i];
     recording(job.diags, worker, [&](DiagnosticEngine& d) {
-      if (isMissing(job.path)) {
-        job.missing = true;  // reported by the check (SCC1001), with suggestions
-        return;
-      }
-      job.file = io::loadFile(job.path, sources_, d, sources_.attributeLoc(job.entry->loc, "filename"));
+      // A missing file is reported by the check (SCC1001), with suggestions.
+      job.file = io::loadFile(job.path, sources_, d,
+                              sources_.attributeLoc(job.entry->loc, "filename"), job.missing);
       if (job.file) job.state = io::readState(*job.file, sources_, d);
     });
   });
 
-  for (GroupJob& job : groupJobs) commitGroup(job, stateJobs);
+  for (GroupJob& job : groupJobs)
+    commitGroup(job, stateJobs);
 }
 
 // Decides for each entry of the group whether its file is read.
@@ -280,8 +287,9 @@ void Workspace::commitGroup(GroupJob& job, std::vector<StateJob>& stateJobs) {
           .report(Rule::GroupStateOutside, sources_.attributeLoc(entry.loc, "filename"),
                   "group '" + group.name + "' lists state file '" + entry.filename +
                       "', which is outside the group's folder; it is not read")
-          .note("state files are named relative to the group file and lie in its folder "
-                "(FORMAT.md)");
+          .note(
+              "state files are named relative to the group file and lie in its folder "
+              "(FORMAT.md)");
       continue;
     }
     StateJob& s = stateJobs[step.job];
@@ -299,8 +307,10 @@ void Workspace::commitGroup(GroupJob& job, std::vector<StateJob>& stateJobs) {
 
   std::unique_ptr<model::Group> owned = std::move(job.group);
   if (const model::Group* first = findGroup(owned->name)) {
-    diags_.report(Rule::GroupDuplicate, sources_.attributeLoc(owned->loc, "name"),
-                  "group '" + owned->name + "' is defined twice on the package path; group names must be unique")
+    diags_
+        .report(Rule::GroupDuplicate, sources_.attributeLoc(owned->loc, "name"),
+                "group '" + owned->name +
+                    "' is defined twice on the package path; group names must be unique")
         .note(sources_.attributeLoc(first->loc, "name"), "the other definition is here");
     duplicates_.push_back(std::move(owned));
     return;
@@ -319,14 +329,16 @@ void Workspace::findOrphans(model::Group& group, const std::set<std::string>& li
   std::vector<fs::path> candidates;
   for (const auto& item : fs::directory_iterator(group.dir, ec)) {
     const fs::path& p = item.path();
-    if (p.extension() == ".xml" && item.is_regular_file(ec) && !listed.contains(p.filename().string())) {
+    if (p.extension() == ".xml" && item.is_regular_file(ec) &&
+        !listed.contains(p.filename().string())) {
       candidates.push_back(p);
     }
   }
   std::sort(candidates.begin(), candidates.end());
   for (const fs::path& p : candidates) {
     auto file = io::loadFile(p, sources_, diags_);
-    if (file && io::rootElementName(*file, sources_) == "State") orphans_.push_back({&group, *file});
+    if (file && io::rootElementName(*file, sources_) == "State")
+      orphans_.push_back({&group, *file});
   }
 }
 
@@ -355,7 +367,8 @@ std::vector<const model::Group*> Workspace::groupsUnder(const fs::path& path) co
 std::vector<StateRef> Workspace::statesWithUuid(std::string_view uuid) const {
   std::vector<StateRef> out;
   auto [begin, end] = byUuid_.equal_range(uuid);
-  for (auto it = begin; it != end; ++it) out.push_back(it->second);
+  for (auto it = begin; it != end; ++it)
+    out.push_back(it->second);
   return out;
 }
 
@@ -365,12 +378,13 @@ StateRef Workspace::stateInGroup(const model::Group& group, std::string_view uui
 }
 
 bool Workspace::groupFailedToLoad(std::string_view name) const {
-  return std::find(failedGroupNames_.begin(), failedGroupNames_.end(), name) != failedGroupNames_.end();
+  return std::find(failedGroupNames_.begin(), failedGroupNames_.end(), name) !=
+         failedGroupNames_.end();
 }
 
 bool Workspace::hasUnreadableStates(const model::Group& group) const {
-  return std::find(groupsWithUnreadableStates_.begin(), groupsWithUnreadableStates_.end(), &group) !=
-         groupsWithUnreadableStates_.end();
+  return std::find(groupsWithUnreadableStates_.begin(), groupsWithUnreadableStates_.end(),
+                   &group) != groupsWithUnreadableStates_.end();
 }
 
 }  // namespace scc::resolve

@@ -26,35 +26,44 @@ bool staysInside(const fs::path& relative) {
 }
 
 std::optional<std::string> readFile(const fs::path& path, std::string& error) {
-  std::error_code ec;
-  auto status = fs::status(path, ec);
-  if (status.type() == fs::file_type::not_found) {
-    error = "no such file";
+  bool notFound = false;
+  return readFile(path, error, notFound);
+}
+
+std::optional<std::string> readFile(const fs::path& path, std::string& error, bool& notFound) {
+  notFound = false;
+  // One stat, open, read and close per file, the fewest system calls that still tell a missing
+  // file, a folder and a FIFO apart before opening (every state file of a package path comes
+  // through here, and system calls are dear in a VM). The messages are those of
+  // std::filesystem::status, which this replaces.
+  struct stat st{};
+  if (::stat(path.c_str(), &st) != 0) {
+    int err = errno;
+    if (err == ENOENT || err == ENOTDIR) {
+      error = "no such file";
+      notFound = true;
+    } else {  // a symlink loop, a folder on the way that may not be searched, ...
+      error = std::error_code(err, std::generic_category()).message();
+    }
     return std::nullopt;
   }
-  if (ec) {  // a symlink loop, a folder on the way that may not be searched, ...
-    error = ec.message();
-    return std::nullopt;
-  }
-  if (fs::is_directory(status)) {
+  if (S_ISDIR(st.st_mode)) {
     error = "is a directory, not a file";
     return std::nullopt;
   }
-  if (!fs::is_regular_file(status)) {
+  if (!S_ISREG(st.st_mode)) {
     error = "is not a regular file";
     return std::nullopt;
   }
-  // open/fstat/read rather than stdio: no stream buffer, no second copy, one look-up of the
-  // path fewer (every state file of a package path comes through here).
+  // open/read rather than stdio: no stream buffer, no second copy.
   int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
     error = std::strerror(errno);
     return std::nullopt;
   }
-  struct stat st {};
-  std::size_t expected = ::fstat(fd, &st) == 0 && st.st_size > 0 ? static_cast<std::size_t>(st.st_size) : 0;
+  const auto expected = st.st_size > 0 ? static_cast<std::size_t>(st.st_size) : 0;
   std::string data;
-  // One byte more than expected, so that a file of the expected size ends with a read of 0.
+  // One byte more than expected: a file that grew since the stat shows in a full buffer.
   data.resize(expected + 1);
   std::size_t used = 0;
   for (;;) {
@@ -69,6 +78,8 @@ std::optional<std::string> readFile(const fs::path& path, std::string& error) {
     }
     if (n == 0) break;
     used += static_cast<std::size_t>(n);
+    // Exactly the size stat gave, the usual case: done without another read to see the end.
+    if (used == expected) break;
   }
   ::close(fd);
   data.resize(used);
@@ -84,7 +95,8 @@ bool writeFileIfChanged(const fs::path& path, const std::string& contents, std::
   // A symlink stays a symlink: the file it points to is rewritten (callers that must stay
   // inside a folder check the resolved path, see isWithin).
   fs::path target = path;
-  bool link = fs::is_symlink(fs::symlink_status(path, ec));  // a file that is not there yet: no link
+  bool link =
+      fs::is_symlink(fs::symlink_status(path, ec));  // a file that is not there yet: no link
   ec.clear();
   if (link) target = fs::canonical(path, ec);
   if (ec) {

@@ -9,6 +9,10 @@ namespace scc {
 // Reads a whole regular file. On failure returns nullopt and sets `error` to a sentence that
 // says what went wrong ("is a directory", "permission denied", ...).
 std::optional<std::string> readFile(const std::filesystem::path& path, std::string& error);
+// The same, and on failure sets `notFound` to whether nothing exists at `path` (as isMissing
+// would say), so that a caller need not look the path up a second time.
+std::optional<std::string> readFile(const std::filesystem::path& path, std::string& error,
+                                    bool& notFound);
 
 // True only if nothing exists at `path` (no such file, or a parent is missing). A path that
 // cannot be examined (a symlink loop, no permission) is not missing: reading it says why.
