@@ -19,6 +19,8 @@ endif()
 option(SCC_BUILD_TESTS "Build the test suite" ON)
 option(SCC_BUILD_BENCH "Build the benchmarks" ON)
 option(SCC_BUILD_FUZZ "Build the libFuzzer targets (needs clang 19)" OFF)
+option(SCC_WITH_SIM "Build the ODE simulation (sim_ode/: libode-dev, liburdfdom-dev)" ON)
+option(SCC_WITH_TOOLING "Build scc clone's C++ rewriting and scc lint (Clang libtooling: libclang-19-dev, llvm-19-dev)" ON)
 
 include(GNUInstallDirs)
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
@@ -39,6 +41,9 @@ set(SCC_SOURCE_PACKAGES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/packages")
 add_subdirectory(schemas)
 add_subdirectory(scc)
 add_subdirectory(runtime)
+if(SCC_WITH_SIM)
+  add_subdirectory(sim_ode)
+endif()
 
 # scc_add_statechart_group() in this build tree: the scc built here and its runtime.
 add_library(scc::runtime ALIAS scc_runtime)

@@ -29,3 +29,9 @@ done
 say "scc run: a state with C++ user code, built with scc_add_statechart_group"
 $scc run --plugin-path build/examples/plugins \
   $ex/Statistics/source/Statistics/statecharts/StatisticsGroup/StatisticsGroup.scgxml Describe -i 'values=[3, 1, 4, 1, 5]'
+
+say "scc run on a simulated robot: the YouBot picks the cube from the table and places it elsewhere"
+# ODE at 1 kHz, as fast as the machine allows; the chart (examples/RobotSkills) is made of skill
+# states (MoveJoints, OpenHand, CloseHand) whose user code talks to the simulated units.
+$scc run --scene $ex/robots/youbot-table.scene.json --sim-speed max --plugin-path build/examples/plugins \
+  $ex/RobotSkills/source/RobotSkills/statecharts/PickAndPlaceGroup/PickAndPlaceGroup.scgxml PickAndPlace

@@ -8,11 +8,14 @@
 namespace scc::components {
 
 class RobotStateComponent {
-public:
+ public:
   virtual ~RobotStateComponent() = default;
   [[nodiscard]] virtual std::string robotName() const = 0;
   [[nodiscard]] virtual std::vector<std::string> frames() const = 0;
-  // Pose of a frame in the global (world) frame, in mm; throws std::out_of_range for an unknown frame.
+  // The robot's root frame (its base; for a mobile robot the platform).
+  [[nodiscard]] virtual std::string rootFrame() const = 0;
+  // Pose of a frame in the global (world) frame, in mm; throws std::out_of_range for an unknown
+  // frame.
   [[nodiscard]] virtual Eigen::Matrix4f globalPose(const std::string& frame) const = 0;
   [[nodiscard]] virtual std::map<std::string, float> jointAngles() const = 0;
 };

@@ -8,15 +8,16 @@ namespace scc::wire {
 namespace {
 
 class CallbackServant : public VisitCallback {
-public:
+ public:
   CallbackServant(IceRemoteStates& owner, std::shared_ptr<IceRemoteStates::Life> life)
       : owner_(owner), life_(std::move(life)) {}
-  void finished(long long visit, std::string event, Params outputs, std::string reason, const Ice::Current&) override {
+  void finished(long long visit, std::string event, Params outputs, std::string reason,
+                const Ice::Current&) override {
     std::shared_lock lock(life_->mutex);
     if (life_->alive) owner_.finished(visit, event, outputs, reason);
   }
 
-private:
+ private:
   IceRemoteStates& owner_;
   std::shared_ptr<IceRemoteStates::Life> life_;
 };
@@ -56,10 +57,13 @@ constexpr auto kRetryInterval = std::chrono::milliseconds(5);
 
 }  // namespace
 
-IceRemoteStates::IceRemoteStates(std::shared_ptr<Ice::Communicator> communicator, std::set<std::string> remoteGroups)
+IceRemoteStates::IceRemoteStates(std::shared_ptr<Ice::Communicator> communicator,
+                                 std::set<std::string> remoteGroups)
     : communicator_(std::move(communicator)), groups_(std::move(remoteGroups)) {
-  adapter_ = communicator_->createObjectAdapter("");  // no endpoints: reached over our own connections
-  callback_ = Ice::uncheckedCast<VisitCallbackPrx>(adapter_->addWithUUID(std::make_shared<CallbackServant>(*this, life_)));
+  adapter_ =
+      communicator_->createObjectAdapter("");  // no endpoints: reached over our own connections
+  callback_ = Ice::uncheckedCast<VisitCallbackPrx>(
+      adapter_->addWithUUID(std::make_shared<CallbackServant>(*this, life_)));
   adapter_->activate();
 }
 
@@ -79,8 +83,10 @@ IceRemoteStates::~IceRemoteStates() {
   for (auto& [handle, v] : open) {
     if (v.connection) {
       try {
-        proxyFor(v.group)->ice_fixed(v.connection)->breakVisitAsync(static_cast<std::int64_t>(handle), nullptr,
-                                                                    [](std::exception_ptr) {});
+        proxyFor(v.group)
+            ->ice_fixed(v.connection)
+            ->breakVisitAsync(static_cast<std::int64_t>(handle), nullptr,
+                              [](std::exception_ptr) {});
       } catch (const Ice::Exception&) {
       }
     }
@@ -97,12 +103,14 @@ void IceRemoteStates::setProxy(const std::string& group, const std::string& prox
 std::shared_ptr<RemoteStateOffererPrx> IceRemoteStates::proxyFor(const std::string& group) {
   std::lock_guard lock(mutex_);
   auto& p = proxies_[group];
-  if (!p) p = Ice::uncheckedCast<RemoteStateOffererPrx>(communicator_->stringToProxy(offererProxy(group)));
+  if (!p)
+    p = Ice::uncheckedCast<RemoteStateOffererPrx>(
+        communicator_->stringToProxy(offererProxy(group)));
   return p;
 }
 
-std::uint64_t IceRemoteStates::enter(const std::string& group, const std::string& state, const Parameters& inputs,
-                                     Done done) {
+std::uint64_t IceRemoteStates::enter(const std::string& group, const std::string& state,
+                                     const Parameters& inputs, Done done) {
   std::uint64_t handle = 0;
   {
     std::lock_guard lock(mutex_);
@@ -123,24 +131,46 @@ void IceRemoteStates::attempt(std::uint64_t handle) {
     group = it->second.group;
   }
   auto prx = proxyFor(group);
+  auto failed = [this, handle](std::exception_ptr e) {
+    if (isUnreachable(e)) {
+      retryOrFail(handle, describe(e));
+    } else {
+      end(handle, "Failure", {}, "cannot reach the offerer: " + describe(e));
+    }
+  };
+  try {
+    getConnection(prx, handle, group, failed);
+  } catch (const Ice::Exception&) {
+    // Ice reports a connection that fails at once (a dead offerer's port) by throwing here.
+    failed(std::current_exception());
+  }
+}
+
+void IceRemoteStates::getConnection(const std::shared_ptr<RemoteStateOffererPrx>& prx,
+                                    std::uint64_t handle, const std::string& group,
+                                    const std::function<void(std::exception_ptr)>& failed) {
   prx->ice_getConnectionAsync(
-      guarded([this, handle](std::shared_ptr<Ice::Connection> connection) {
+      guarded([this, handle, group](std::shared_ptr<Ice::Connection> connection) {
         if (!connection) {
           retryOrFail(handle, "no connection");
           return;
         }
+        try {
+          connection->throwException();  // throws if it is closed
+        } catch (const Ice::LocalException& e) {
+          // The proxy still holds the connection of an offerer that died: a new proxy
+          // resolves the group again (the restarted offerer) instead of using it.
+          forgetProxy(group);
+          retryOrFail(handle, e.ice_id());
+          return;
+        }
         sendEnter(handle, connection);
       }),
-      guarded([this, handle](std::exception_ptr e) {
-        if (isUnreachable(e)) {
-          retryOrFail(handle, describe(e));
-        } else {
-          end(handle, "Failure", {}, "cannot reach the offerer: " + describe(e));
-        }
-      }));
+      guarded([failed](std::exception_ptr e) { failed(e); }));
 }
 
-void IceRemoteStates::sendEnter(std::uint64_t handle, const std::shared_ptr<Ice::Connection>& connection) {
+void IceRemoteStates::sendEnter(std::uint64_t handle,
+                                const std::shared_ptr<Ice::Connection>& connection) {
   std::string group, state;
   Params inputs;
   bool watch = false;
@@ -156,13 +186,47 @@ void IceRemoteStates::sendEnter(std::uint64_t handle, const std::shared_ptr<Ice:
   }
   if (watch) {
     connection->setAdapter(adapter_);  // finished() comes back over this connection
-    connection->setCloseCallback(guarded([this](const std::shared_ptr<Ice::Connection>& c) { connectionClosed(c); }));
+    connection->setCloseCallback(
+        guarded([this](const std::shared_ptr<Ice::Connection>& c) { connectionClosed(c); }));
   }
-  proxyFor(group)->ice_fixed(connection)->enterAsync(
-      static_cast<std::int64_t>(handle), state, inputs, callback_, nullptr,
-      guarded([this, handle, group](std::exception_ptr e) {
-        end(handle, "Failure", {}, "the offerer of group '" + group + "' failed: " + describe(e));
-      }));
+  proxyFor(group)
+      ->ice_fixed(connection)
+      ->enterAsync(static_cast<std::int64_t>(handle), state, inputs, callback_,
+                   guarded([this, handle, connection] {
+                     std::lock_guard lock(mutex_);
+                     auto it = visits_.find(handle);
+                     if (it != visits_.end() && it->second.connection == connection)
+                       it->second.acknowledged = true;
+                   }),
+                   guarded([this, handle, group, connection](std::exception_ptr e) {
+                     if (!sendAgain(handle, connection)) {
+                       end(handle, "Failure", {},
+                           "the offerer of group '" + group + "' failed: " + describe(e));
+                     }
+                   }));
+}
+
+// An entry sent on a connection that then closed before the offerer answered it: the offerer
+// died before it ran the entry, or the connection was already dead when it was sent (its
+// process died a moment ago, before this side noticed). Either way the offerer being
+// restarted gets it, once; a second loss is a Failure (a state that kills its offerer while
+// it is entered must not kill every restart).
+bool IceRemoteStates::sendAgain(std::uint64_t handle,
+                                const std::shared_ptr<Ice::Connection>& connection) {
+  std::string group;
+  {
+    std::lock_guard lock(mutex_);
+    auto it = visits_.find(handle);
+    if (it == visits_.end()) return true;                  // over already
+    if (it->second.connection != connection) return true;  // handled by the other report
+    if (it->second.acknowledged || it->second.resent) return false;
+    it->second.resent = true;
+    it->second.connection = nullptr;
+    group = it->second.group;
+  }
+  forgetProxy(group);
+  retryOrFail(handle, "the connection was lost before the offerer answered");
+  return true;
 }
 
 void IceRemoteStates::retryOrFail(std::uint64_t handle, const std::string& why) {
@@ -183,6 +247,15 @@ void IceRemoteStates::retryOrFail(std::uint64_t handle, const std::string& why) 
       "the offerer of group '" + group + "' (" + offererName(group) + ") is not reachable: " + why);
 }
 
+void IceRemoteStates::forgetProxy(const std::string& group) {
+  std::lock_guard lock(mutex_);
+  auto it = proxies_.find(group);
+  if (it == proxies_.end() || !it->second) return;
+  // Same address, but a new proxy object: it has no connection cached.
+  it->second = Ice::uncheckedCast<RemoteStateOffererPrx>(
+      communicator_->stringToProxy(communicator_->proxyToString(it->second)));
+}
+
 void IceRemoteStates::connectionClosed(const std::shared_ptr<Ice::Connection>& connection) {
   std::vector<std::pair<std::uint64_t, std::string>> lost;
   {
@@ -192,8 +265,12 @@ void IceRemoteStates::connectionClosed(const std::shared_ptr<Ice::Connection>& c
       if (v.connection == connection) lost.emplace_back(handle, v.group);
     }
   }
+  for (const auto& [handle, group] : lost)
+    forgetProxy(group);
   for (const auto& [handle, group] : lost) {
-    end(handle, "Failure", {}, "the offerer of group '" + group + "' died (its connection was lost)");
+    if (sendAgain(handle, connection)) continue;
+    end(handle, "Failure", {},
+        "the offerer of group '" + group + "' died (its connection was lost)");
   }
 }
 
@@ -208,7 +285,8 @@ void IceRemoteStates::finished(long long visit, const std::string& event, const 
   end(static_cast<std::uint64_t>(visit), event, std::move(values), reason);
 }
 
-void IceRemoteStates::end(std::uint64_t handle, const std::string& event, Parameters outputs, const std::string& reason) {
+void IceRemoteStates::end(std::uint64_t handle, const std::string& event, Parameters outputs,
+                          const std::string& reason) {
   Done done;
   {
     std::lock_guard lock(mutex_);
@@ -232,11 +310,13 @@ void IceRemoteStates::breakVisit(std::uint64_t handle) {
     visits_.erase(it);
   }
   if (!connection) return;  // never sent: nothing runs there
-  proxyFor(group)->ice_fixed(connection)->breakVisitAsync(static_cast<std::int64_t>(handle), nullptr,
-                                                          [](std::exception_ptr) {});
+  proxyFor(group)
+      ->ice_fixed(connection)
+      ->breakVisitAsync(static_cast<std::int64_t>(handle), nullptr, [](std::exception_ptr) {});
 }
 
-bool IceRemoteStates::sendEvent(std::uint64_t handle, const std::string& event, const Parameters& params) {
+bool IceRemoteStates::sendEvent(std::uint64_t handle, const std::string& event,
+                                const Parameters& params) {
   std::string group;
   std::shared_ptr<Ice::Connection> connection;
   {
@@ -247,7 +327,9 @@ bool IceRemoteStates::sendEvent(std::uint64_t handle, const std::string& event, 
     connection = it->second.connection;
   }
   try {
-    return proxyFor(group)->ice_fixed(connection)->sendEvent(static_cast<std::int64_t>(handle), event, encodeParams(params));
+    return proxyFor(group)
+        ->ice_fixed(connection)
+        ->sendEvent(static_cast<std::int64_t>(handle), event, encodeParams(params));
   } catch (const Ice::Exception&) {
     return false;  // the offerer went away: the visit's Failure is on its way
   }

@@ -5,6 +5,7 @@
 // on it ends in Failure at once (no time-out to wait for).
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -21,10 +22,11 @@
 namespace scc::wire {
 
 class IceRemoteStates : public runtime::RemoteStates {
-public:
+ public:
   // `remoteGroups`: the groups whose states run elsewhere; their offerers are found through
   // the communicator's locator (offererProxy()) unless setProxy() names one.
-  IceRemoteStates(std::shared_ptr<Ice::Communicator> communicator, std::set<std::string> remoteGroups);
+  IceRemoteStates(std::shared_ptr<Ice::Communicator> communicator,
+                  std::set<std::string> remoteGroups);
   ~IceRemoteStates() override;
   IceRemoteStates(const IceRemoteStates&) = delete;
   IceRemoteStates& operator=(const IceRemoteStates&) = delete;
@@ -34,8 +36,11 @@ public:
   // before it is a Failure.
   void setReconnectTimeout(std::chrono::milliseconds t) { reconnectTimeout_ = t; }
 
-  [[nodiscard]] bool isRemote(const std::string& group) const override { return groups_.contains(group); }
-  std::uint64_t enter(const std::string& group, const std::string& state, const Parameters& inputs, Done done) override;
+  [[nodiscard]] bool isRemote(const std::string& group) const override {
+    return groups_.contains(group);
+  }
+  std::uint64_t enter(const std::string& group, const std::string& state, const Parameters& inputs,
+                      Done done) override;
   void breakVisit(std::uint64_t handle) override;
   // Sends an event to a remote instance (its top state, as raised by its active substate).
   // False if the visit is over here; the offerer drops it if it is over there.
@@ -49,9 +54,10 @@ public:
   };
 
   // Called by the callback servant.
-  void finished(long long visit, const std::string& event, const Params& outputs, const std::string& reason);
+  void finished(long long visit, const std::string& event, const Params& outputs,
+                const std::string& reason);
 
-private:
+ private:
   struct Visit {
     std::string group;
     std::string state;
@@ -59,13 +65,22 @@ private:
     Done done;
     std::shared_ptr<Ice::Connection> connection;  // set once the entry is sent
     std::chrono::steady_clock::time_point deadline;
+    bool acknowledged = false;  // the offerer answered the entry
+    bool resent = false;        // sent again after a lost connection (sendAgain)
   };
   void attempt(std::uint64_t handle);
+  void getConnection(const std::shared_ptr<RemoteStateOffererPrx>& prx, std::uint64_t handle,
+                     const std::string& group,
+                     const std::function<void(std::exception_ptr)>& failed);
   void sendEnter(std::uint64_t handle, const std::shared_ptr<Ice::Connection>& connection);
   void retryOrFail(std::uint64_t handle, const std::string& why);
+  bool sendAgain(std::uint64_t handle, const std::shared_ptr<Ice::Connection>& connection);
   void connectionClosed(const std::shared_ptr<Ice::Connection>& connection);
-  void end(std::uint64_t handle, const std::string& event, Parameters outputs, const std::string& reason);
+  void end(std::uint64_t handle, const std::string& event, Parameters outputs,
+           const std::string& reason);
   std::shared_ptr<RemoteStateOffererPrx> proxyFor(const std::string& group);
+  // Replaces the group's proxy by a fresh one (after its connection closed).
+  void forgetProxy(const std::string& group);
   // Wraps a callback for Ice so that it does nothing once this object is being destroyed.
   template <typename F>
   auto guarded(F f) {

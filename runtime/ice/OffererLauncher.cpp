@@ -21,18 +21,21 @@ std::string describeStatus(int status) {
 }
 }  // namespace
 
-OffererLauncher::OffererLauncher(std::shared_ptr<Ice::Communicator> communicator, LocalLocator& locator,
-                                 std::vector<std::string> command)
+OffererLauncher::OffererLauncher(std::shared_ptr<Ice::Communicator> communicator,
+                                 LocalLocator& locator, std::vector<std::string> command)
     : communicator_(std::move(communicator)), locator_(locator), command_(std::move(command)) {}
 
-OffererLauncher::~OffererLauncher() { stopAll(); }
+OffererLauncher::~OffererLauncher() {
+  stopAll();
+}
 
 pid_t OffererLauncher::spawn(const std::string& group, std::string& error) {
   std::vector<std::string> args = command_;
   args.emplace_back("--group");
   args.push_back(group);
   std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
+  for (std::string& a : args)
+    argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t parent = getpid();
   // A pipe that closes on exec tells the parent whether exec worked.
@@ -55,7 +58,8 @@ pid_t OffererLauncher::spawn(const std::string& group, std::string& error) {
     if (getppid() != parent) _exit(127);  // the parent died before prctl
     sigset_t none;
     sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);  // scc run blocks SIGINT/SIGTERM for its signal thread
+    sigprocmask(SIG_SETMASK, &none,
+                nullptr);  // scc run blocks SIGINT/SIGTERM for its signal thread
     execv(argv[0], argv.data());
     int e = errno;
     (void)!write(fds[1], &e, sizeof e);
@@ -73,7 +77,8 @@ pid_t OffererLauncher::spawn(const std::string& group, std::string& error) {
   return pid;
 }
 
-bool OffererLauncher::start(const std::string& group, std::chrono::milliseconds timeout, std::string& error) {
+bool OffererLauncher::start(const std::string& group, std::chrono::milliseconds timeout,
+                            std::string& error) {
   pid_t pid = spawn(group, error);
   if (pid < 0) return false;
   Child* child = nullptr;
@@ -88,8 +93,8 @@ bool OffererLauncher::start(const std::string& group, std::chrono::milliseconds 
   return waitReachable(group, pid, timeout, error);
 }
 
-bool OffererLauncher::waitReachable(const std::string& group, pid_t pid, std::chrono::milliseconds timeout,
-                                    std::string& error) {
+bool OffererLauncher::waitReachable(const std::string& group, pid_t pid,
+                                    std::chrono::milliseconds timeout, std::string& error) {
   auto deadline = std::chrono::steady_clock::now() + timeout;
   auto prx = communicator_->stringToProxy(offererProxy(group))->ice_connectionCached(false);
   while (std::chrono::steady_clock::now() < deadline) {
@@ -104,15 +109,18 @@ bool OffererLauncher::waitReachable(const std::string& group, pid_t pid, std::ch
     {
       std::lock_guard lock(mutex_);
       bool alive = false;
-      for (const auto& c : children_) alive = alive || (c->group == group && c->pid == pid);
+      for (const auto& c : children_)
+        alive = alive || (c->group == group && c->pid == pid);
       if (!alive) {
-        error = "the offerer of group '" + group + "' exited while starting (see its messages above)";
+        error =
+            "the offerer of group '" + group + "' exited while starting (see its messages above)";
         return false;
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  error = "the offerer of group '" + group + "' was not reachable within " + std::to_string(timeout.count()) + " ms";
+  error = "the offerer of group '" + group + "' was not reachable within " +
+          std::to_string(timeout.count()) + " ms";
   return false;
 }
 
@@ -188,6 +196,14 @@ std::vector<pid_t> OffererLauncher::pids() const {
     if (c->pid > 0) out.push_back(c->pid);
   }
   return out;
+}
+
+pid_t OffererLauncher::pidOf(const std::string& group) const {
+  std::lock_guard lock(mutex_);
+  for (const auto& c : children_) {
+    if (c->group == group) return c->pid;
+  }
+  return -1;
 }
 
 }  // namespace scc::wire

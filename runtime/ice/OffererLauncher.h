@@ -24,7 +24,7 @@ namespace scc::wire {
 class LocalLocator;
 
 class OffererLauncher {
-public:
+ public:
   // `command`: the offerer's program and the arguments every offerer gets (package path,
   // profile, plugins, locator); the launcher adds "--group <G>".
   OffererLauncher(std::shared_ptr<Ice::Communicator> communicator, LocalLocator& locator,
@@ -39,11 +39,15 @@ public:
   // Stops all offerers: SIGTERM (they break their visits and exit), SIGKILL after `grace`.
   void stopAll(std::chrono::milliseconds grace = std::chrono::milliseconds(3000));
   // Called with the group and a description whenever an offerer died and was restarted.
-  void onRestart(std::function<void(const std::string&, const std::string&)> f) { onRestart_ = std::move(f); }
+  void onRestart(std::function<void(const std::string&, const std::string&)> f) {
+    onRestart_ = std::move(f);
+  }
   [[nodiscard]] int restarts() const { return restarts_.load(); }
   [[nodiscard]] std::vector<pid_t> pids() const;
+  // The process that offers `group` now (-1 while it is being restarted, or unknown).
+  [[nodiscard]] pid_t pidOf(const std::string& group) const;
 
-private:
+ private:
   struct Child {
     std::string group;
     pid_t pid = -1;
@@ -51,7 +55,8 @@ private:
   };
   pid_t spawn(const std::string& group, std::string& error);
   void watch(Child& child);
-  bool waitReachable(const std::string& group, pid_t pid, std::chrono::milliseconds timeout, std::string& error);
+  bool waitReachable(const std::string& group, pid_t pid, std::chrono::milliseconds timeout,
+                     std::string& error);
 
   std::shared_ptr<Ice::Communicator> communicator_;
   LocalLocator& locator_;

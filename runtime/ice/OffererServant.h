@@ -4,6 +4,7 @@
 // goes back to the caller's callback over the caller's own connection. Visits are kept per
 // connection: when a caller's connection closes (its process died) its visits are broken,
 // so their onBreak runs and nothing of them is left.
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <map>
@@ -21,22 +22,27 @@
 namespace scc::wire {
 
 class OffererServant : public RemoteStateOfferer {
-public:
-  OffererServant(std::string group, std::vector<std::string> publicStates, runtime::VisitRunner& runner);
+ public:
+  OffererServant(std::string group, std::vector<std::string> publicStates,
+                 runtime::VisitRunner& runner);
 
   std::string groupName(const Ice::Current&) override { return group_; }
   Ice::StringSeq publicStates(const Ice::Current&) override { return states_; }
-  void enter(long long visit, std::string state, Params inputs, std::shared_ptr<VisitCallbackPrx> callback,
-             const Ice::Current& current) override;
+  void enter(long long visit, std::string state, Params inputs,
+             std::shared_ptr<VisitCallbackPrx> callback, const Ice::Current& current) override;
   void breakVisit(long long visit, const Ice::Current& current) override;
-  bool sendEvent(long long visit, std::string event, Params params, const Ice::Current& current) override;
+  bool sendEvent(long long visit, std::string event, Params params,
+                 const Ice::Current& current) override;
   void ping(const Ice::Current&) override {}
+  Ice::ByteSeq echo(Ice::ByteSeq /*payload*/, int replyBytes, const Ice::Current&) override {
+    return Ice::ByteSeq(static_cast<std::size_t>(std::max(replyBytes, 0)));
+  }
 
   // While suspended (a component it needs is gone) entries wait until it resumes.
   void setSuspended(bool suspended);
   [[nodiscard]] std::size_t activeVisits() const;
 
-private:
+ private:
   static constexpr std::uint64_t kStarting = 0;  // the visit's handle while runner.enter runs
   struct Caller {
     std::map<std::int64_t, std::uint64_t> visits;  // caller's id -> runner handle

@@ -42,6 +42,9 @@ module wire
         // visit is over (the event is dropped).
         bool sendEvent(long visit, string event, Params params);
         idempotent void ping();
+        // A plain twoway round trip of a chosen size, for the benchmarks (bench/remote): the
+        // baseline a remote state's enter-and-finish is compared with.
+        idempotent Ice::ByteSeq echo(Ice::ByteSeq payload, int replyBytes);
     }
 
     // Well-known objects (components) in the launcher's locator; under IceGrid the

@@ -5,6 +5,27 @@ add_library(scc_cli_commands STATIC Session.cpp ValidateCommand.cpp FormatComman
 target_link_libraries(scc_cli_commands PUBLIC scc_check scc_gen scc_runtime scc_runtime_ice)
 target_compile_definitions(scc_cli_commands PRIVATE SCC_VERSION="${PROJECT_VERSION}")
 scc_warnings(scc_cli_commands)
+# scc clone and scc lint; the Clang library they use is loaded at run time (ToolingLoader.cpp).
+target_sources(scc_cli_commands PRIVATE CloneCommand.cpp CloneCode.cpp LintCommand.cpp GroupCompileFlags.cpp
+                                        ToolingLoader.cpp)
+target_link_libraries(scc_cli_commands PUBLIC scc_clone ${CMAKE_DL_LIBS})
+get_target_property(scc_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET scc_eigen_include 0 scc_eigen_include)
+target_compile_definitions(scc_cli_commands PRIVATE SCC_SOURCE_INCLUDE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    SCC_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
+                                                    SCC_EIGEN_INCLUDE_DIR="${scc_eigen_include}")
+if(SCC_WITH_TOOLING)
+  target_compile_definitions(scc_cli_commands PRIVATE SCC_TOOLING_BUILD_PATH="$<TARGET_FILE:scc_tooling>")
+else()
+  target_compile_definitions(scc_cli_commands PRIVATE SCC_TOOLING_BUILD_PATH="")
+endif()
+# scc run's simulated robot (--scene, --robot): the real one with sim_ode/, else a stub that says so.
+if(SCC_WITH_SIM)
+  target_sources(scc_cli_commands PRIVATE SimRun.cpp)
+  target_link_libraries(scc_cli_commands PUBLIC scc_sim_units)
+else()
+  target_sources(scc_cli_commands PRIVATE SimRunDisabled.cpp)
+endif()
 
 add_executable(scc Main.cpp)
 target_link_libraries(scc PRIVATE scc_cli_commands CLI11::CLI11)
@@ -18,4 +39,7 @@ target_link_libraries(scc-offerer PRIVATE scc_cli_commands)
 target_compile_definitions(scc-offerer PRIVATE SCC_VERSION="${PROJECT_VERSION}")
 scc_warnings(scc-offerer)
 add_dependencies(scc scc-offerer)
+if(SCC_WITH_TOOLING)
+  add_dependencies(scc scc_tooling)
+endif()
 install(TARGETS scc-offerer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

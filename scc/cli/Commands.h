@@ -11,7 +11,7 @@ enum ExitStatus : int {
   kExitOk = 0,
   kExitDiagnostics = 1,  // diagnostics with errors
   kExitUsage = 2,
-  kExitRunFailed = 3,    // the statechart ran and ended in a failure
+  kExitRunFailed = 3,  // the statechart ran and ended in a failure
   kExitInternal = 4,
 };
 
@@ -47,6 +47,10 @@ struct RunOptions {
   std::optional<long> timeoutMs;
   std::vector<std::string> plugins;      // --plugin FILE
   std::vector<std::string> pluginPaths;  // --plugin-path DIR
+  // A simulated robot (scc/cli/SimRun.h): --scene FILE.scene.json or --robot FILE.urdf.
+  std::optional<std::string> scene;
+  std::optional<std::string> robot;
+  std::optional<std::string> simSpeed;  // N or "max"
   std::string groupFile;
   std::string state;
 };
@@ -61,7 +65,8 @@ struct GenerateOptions {
   std::optional<std::string> templates;  // template folder (default: scc's own)
   bool listOutputs = false;
   bool listInputs = false;
-  std::optional<std::string> depfile;  // Makefile-style dependencies of the outputs, for build tools
+  std::optional<std::string>
+      depfile;  // Makefile-style dependencies of the outputs, for build tools
   std::vector<std::string> groupFiles;
 };
 int runGenerate(const GenerateOptions& options);
@@ -72,5 +77,25 @@ struct FormatOptions {
   std::vector<std::string> files;
 };
 int runFormat(const FormatOptions& options);
+
+struct CloneOptions {
+  PackagePathOptions paths;
+  DiagnosticOptions diagnostics;
+  std::string prefix;
+  std::optional<std::string> into;  // --into PACKAGEDIR
+  bool dryRun = false;
+  std::vector<std::string> keep;          // --keep GROUP: not cloned, references stay
+  std::optional<unsigned long> uuidSeed;  // --uuid-seed: the same uuids every run (tests)
+  std::vector<std::string> groups;        // GROUP... (names or *.scgxml files)
+};
+int runClone(const CloneOptions& options);
+
+struct LintOptions {
+  PackagePathOptions paths;
+  DiagnosticOptions diagnostics;
+  std::optional<std::string> buildDir;  // -p: where compile_commands.json is
+  std::vector<std::string> groupFiles;
+};
+int runLint(const LintOptions& options);
 
 }  // namespace scc::cli

@@ -5,6 +5,7 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <charconv>
 #include <iostream>
 #include <set>
 #include <string>
@@ -36,9 +37,12 @@ struct OffererOptions {
 
 int usage(const std::string& message) {
   std::cerr << "scc-offerer: " << message << "\n"
-            << "usage: scc-offerer --group GROUP [--package-path DIR]... [--no-default-package-path] [--profile P]\n"
-            << "                   [--plugin FILE]... [--plugin-path DIR]... [--endpoints ICE-ENDPOINTS]\n"
-            << "                   [--component-timeout-ms N] [--Ice.Default.Locator=PROXY] [--Ice.*=...]\n";
+            << "usage: scc-offerer --group GROUP [--package-path DIR]... "
+               "[--no-default-package-path] [--profile P]\n"
+            << "                   [--plugin FILE]... [--plugin-path DIR]... [--endpoints "
+               "ICE-ENDPOINTS]\n"
+            << "                   [--component-timeout-ms N] [--Ice.Default.Locator=PROXY] "
+               "[--Ice.*=...]\n";
   return cli::kExitUsage;
 }
 
@@ -73,7 +77,11 @@ bool parse(int argc, char** argv, OffererOptions& o, std::string& error) {
       if (!value(o.endpoints)) return false;
     } else if (a == "--component-timeout-ms") {
       if (!value(v)) return false;
-      o.componentTimeoutMs = std::stol(v);
+      auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), o.componentTimeoutMs);
+      if (ec != std::errc() || end != v.data() + v.size() || o.componentTimeoutMs < 0) {
+        error = "--component-timeout-ms needs a whole number of milliseconds, got '" + v + "'";
+        return false;
+      }
     } else if (a.starts_with("--scc.")) {
       // properties for scc's own use (the launcher's object registry); read by Ice
     } else {
@@ -108,8 +116,8 @@ int serve(int argc, char** argv, const sigset_t& signals) {
     return cli::kExitUsage;
   }
   runtime::StateRegistry registry;
-  if (!cli::loadGroupPlugins("scc-offerer", o.plugins, o.pluginPaths, resolve::dependencyClosure(session.workspace, {group}),
-                             registry)) {
+  if (!cli::loadGroupPlugins("scc-offerer", o.plugins, o.pluginPaths,
+                             resolve::dependencyClosure(session.workspace, {group}), registry)) {
     return cli::kExitUsage;
   }
   runtime::BuildOptions build;
@@ -120,7 +128,8 @@ int serve(int argc, char** argv, const sigset_t& signals) {
   // The group's components, by the names its configuration gives them.
   runtime::GroupRuntime groupRuntime;
   groupRuntime.name = group->name;
-  for (const model::Proxy& p : group->proxies) groupRuntime.proxies.push_back(p.value);
+  for (const model::Proxy& p : group->proxies)
+    groupRuntime.proxies.push_back(p.value);
   std::vector<std::string> lineage = session.workspace.profiles().lineage(o.profile);
   if (lineage.empty()) lineage = {o.profile};
   groupRuntime.properties = runtime::mergedProperties(*group, {lineage.rbegin(), lineage.rend()});
@@ -128,7 +137,8 @@ int serve(int argc, char** argv, const sigset_t& signals) {
   std::vector<std::string> missing;
   if (!components.waitReachable(std::chrono::milliseconds(o.componentTimeoutMs), missing)) {
     std::cerr << "scc-offerer: group '" << o.group << "' needs components that are not reachable:";
-    for (const auto& m : missing) std::cerr << ' ' << m;
+    for (const auto& m : missing)
+      std::cerr << ' ' << m;
     std::cerr << '\n';
     return cli::kExitInternal;
   }
@@ -144,21 +154,27 @@ int serve(int argc, char** argv, const sigset_t& signals) {
 
   std::vector<std::string> publicStates;
   for (const auto& e : group->states) {
-    if (e.state && e.visibility() == model::Visibility::Public) publicStates.push_back(e.state->name);
+    if (e.state && e.visibility() == model::Visibility::Public)
+      publicStates.push_back(e.state->name);
   }
   auto servant = std::make_shared<wire::OffererServant>(group->name, publicStates, runner);
-  components.watch(std::chrono::milliseconds(50), [servant, group = o.group](bool up, const std::vector<std::string>& gone) {
-    servant->setSuspended(!up);
-    std::cerr << "scc-offerer: group '" << group << "': "
-              << (up ? "its components are back; resuming" : "a component went away; new entries wait:");
-    for (const auto& m : gone) std::cerr << ' ' << m;
-    std::cerr << '\n';
-  });
+  components.watch(std::chrono::milliseconds(50),
+                   [servant, group = o.group](bool up, const std::vector<std::string>& gone) {
+                     servant->setSuspended(!up);
+                     std::cerr << "scc-offerer: group '" << group << "': "
+                               << (up ? "its components are back; resuming"
+                                      : "a component went away; new entries wait:");
+                     for (const auto& m : gone)
+                       std::cerr << ' ' << m;
+                     std::cerr << '\n';
+                   });
 
   // Under IceGrid the node sets Offerer.Endpoints and Offerer.AdapterId; else we do.
   auto props = communicator->getProperties();
-  if (props->getProperty("Offerer.Endpoints").empty()) props->setProperty("Offerer.Endpoints", o.endpoints);
-  if (props->getProperty("Offerer.AdapterId").empty() && !props->getProperty("Ice.Default.Locator").empty()) {
+  if (props->getProperty("Offerer.Endpoints").empty())
+    props->setProperty("Offerer.Endpoints", o.endpoints);
+  if (props->getProperty("Offerer.AdapterId").empty() &&
+      !props->getProperty("Ice.Default.Locator").empty()) {
     props->setProperty("Offerer.AdapterId", wire::offererName(o.group));
   }
   std::shared_ptr<Ice::ObjectAdapter> adapter;
@@ -172,7 +188,9 @@ int serve(int argc, char** argv, const sigset_t& signals) {
   }
   // Started on its own (no locator to register with): tell the user where it listens.
   if (props->getProperty("Ice.Default.Locator").empty()) {
-    std::cout << "ready " << communicator->proxyToString(adapter->createDirectProxy(Ice::stringToIdentity(wire::offererName(o.group))))
+    std::cout << "ready "
+              << communicator->proxyToString(
+                     adapter->createDirectProxy(Ice::stringToIdentity(wire::offererName(o.group))))
               << std::endl;
   }
 

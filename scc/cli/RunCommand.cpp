@@ -19,6 +19,7 @@
 #include "scc/cli/DistributedRun.h"
 #include "scc/cli/GroupPlugins.h"
 #include "scc/cli/Session.h"
+#include "scc/cli/SimRun.h"
 #include "scc/io/ValueCodec.h"
 #include "scc/resolve/Resolver.h"
 #include "scc/support/Text.h"
@@ -36,10 +37,14 @@ int usageError(const std::string& message) {
 
 const char* outcomeName(RunResult::Outcome o) {
   switch (o) {
-    case RunResult::Outcome::Finished: return "finished";
-    case RunResult::Outcome::Failed: return "failed";
-    case RunResult::Outcome::TimedOut: return "timedOut";
-    case RunResult::Outcome::Stopped: return "stopped";
+    case RunResult::Outcome::Finished:
+      return "finished";
+    case RunResult::Outcome::Failed:
+      return "failed";
+    case RunResult::Outcome::TimedOut:
+      return "timedOut";
+    case RunResult::Outcome::Stopped:
+      return "stopped";
   }
   return "stopped";
 }
@@ -62,7 +67,8 @@ bool parseInputs(const RunOptions& options, const runtime::StateSpec& top,
     std::uint32_t slot = top.inputs.find(name);
     if (slot == runtime::kNone) {
       std::vector<std::string> names;
-      for (const auto& p : top.inputs.params) names.push_back(p.name);
+      for (const auto& p : top.inputs.params)
+        names.push_back(p.name);
       error = "state '" + top.name + "' has no input '" + name + "'" +
               (names.empty() ? "; it has no inputs" : "; its inputs are " + quotedList(names));
       return false;
@@ -70,7 +76,8 @@ bool parseInputs(const RunOptions& options, const runtime::StateSpec& top,
     const runtime::ParamSpec& p = top.inputs.params[slot];
     auto value = io::parseAnyValue(arg.substr(eq + 1), p.type);
     if (!value) {
-      error = "--input " + name + ": not a valid " + p.type.docName() + ": " + value.error().message;
+      error =
+          "--input " + name + ": not a valid " + p.type.docName() + ": " + value.error().message;
       return false;
     }
     out.emplace_back(name, std::move(*value));
@@ -83,12 +90,14 @@ void printResult(const RunResult& r, const std::string& top) {
     std::cout << "end state: " << r.endState << '\n';
     std::cout << "event: " << r.event << '\n';
   } else {
-    const char* what = r.outcome == RunResult::Outcome::Failed     ? "failed"
-                       : r.outcome == RunResult::Outcome::TimedOut ? "timed out (its states were broken: onBreak ran)"
-                                                                   : "was stopped (its states were broken: onBreak ran)";
+    const char* what = r.outcome == RunResult::Outcome::Failed ? "failed"
+                       : r.outcome == RunResult::Outcome::TimedOut
+                           ? "timed out (its states were broken: onBreak ran)"
+                           : "was stopped (its states were broken: onBreak ran)";
     std::cerr << "scc run: " << top << " " << what << ": " << r.reason << '\n';
   }
-  for (const auto& [name, value] : r.outputs) std::cout << "output " << name << " = " << io::encodePlainValue(value) << '\n';
+  for (const auto& [name, value] : r.outputs)
+    std::cout << "output " << name << " = " << io::encodePlainValue(value) << '\n';
   std::cout << "duration: " << r.durationMs << " ms\n";
 }
 
@@ -100,7 +109,8 @@ bool writeResult(const std::string& path, const RunResult& r, const std::string&
   j["event"] = r.event;
   if (!r.reason.empty()) j["reason"] = r.reason;
   j["outputs"] = nlohmann::json::object();
-  for (const auto& [name, value] : r.outputs) j["outputs"][name] = nlohmann::json::parse(io::encodePlainValue(value));
+  for (const auto& [name, value] : r.outputs)
+    j["outputs"][name] = nlohmann::json::parse(io::encodePlainValue(value));
   j["durationMs"] = r.durationMs;
   std::ofstream out(path);
   out << j.dump(2) << '\n';
@@ -121,11 +131,14 @@ int runRun(const RunOptions& options) {
 
   Session session(options.diagnostics);
   std::error_code ec;
-  if (!fs::is_regular_file(options.groupFile, ec)) return usageError("'" + options.groupFile + "' is not a group file");
+  if (!fs::is_regular_file(options.groupFile, ec))
+    return usageError("'" + options.groupFile + "' is not a group file");
   session.setUpPackagePath(options.paths, {resolve::packageRootOf(options.groupFile)});
   session.workspace.load();
   auto found = session.workspace.groupsUnder(options.groupFile);
-  if (found.empty()) return session.finish() == kExitOk ? usageError("no group in '" + options.groupFile + "'") : kExitDiagnostics;
+  if (found.empty())
+    return session.finish() == kExitOk ? usageError("no group in '" + options.groupFile + "'")
+                                       : kExitDiagnostics;
   const model::Group& group = *found.front();
 
   check::ValidateOptions checkOptions;
@@ -134,7 +147,8 @@ int runRun(const RunOptions& options) {
   if (session.finish() != kExitOk) return kExitDiagnostics;
 
   runtime::StateRegistry registry;
-  std::vector<const model::Group*> closure = resolve::dependencyClosure(session.workspace, {&group});
+  std::vector<const model::Group*> closure =
+      resolve::dependencyClosure(session.workspace, {&group});
   if (!loadPlugins(options, closure, registry)) return kExitUsage;
 
   runtime::BuildOptions build;
@@ -153,23 +167,30 @@ int runRun(const RunOptions& options) {
     if (!trace->ok()) return usageError("cannot write the trace to '" + *options.trace + "'");
   }
 
+  // A simulated robot's components live in this process, so its groups do too (SimRun.h).
+  std::unique_ptr<SimRun> sim = SimRun::start(options, error);
+  if (!error.empty()) return usageError(error);
+
   // DynamicRemoteStates compile their targets on demand from the same workspace and plugins.
   runtime::StateLibrary library(session.workspace, build);
   // Every group but the top state's runs in its own offerer process, unless --single-process.
   std::unique_ptr<DistributedRun> distributed;
-  if (!options.singleProcess && closure.size() > 1) {
+  if (!options.singleProcess && !sim && closure.size() > 1) {
     std::vector<std::string> others;
     for (const model::Group* g : closure) {
       if (g != &group) others.push_back(g->name);
     }
-    distributed = DistributedRun::start(options, {resolve::packageRootOf(options.groupFile).string()}, others, error);
+    distributed = DistributedRun::start(
+        options, {resolve::packageRootOf(options.groupFile).string()}, others, error);
     if (!distributed) {
-      std::cerr << "scc run: cannot start the offerers (use --single-process to run without them): " << error << '\n';
+      std::cerr << "scc run: cannot start the offerers (use --single-process to run without them): "
+                << error << '\n';
       return kExitInternal;
     }
   }
 
-  runtime::Statechart chart(*program);
+  runtime::Statechart chart(*program, sim ? sim->components() : nullptr);
+  if (sim) sim->attach(chart);
   chart.setTrace(trace.get());
   chart.setStateLibrary(&library);
   if (distributed) chart.setRemoteStates(&distributed->remoteStates());
@@ -186,9 +207,11 @@ int runRun(const RunOptions& options) {
   pthread_kill(signalWatcher.native_handle(), SIGUSR1);
   signalWatcher.join();
   if (distributed) distributed->stop();  // no offerer outlives the run
+  if (sim) sim->stop();  // the robot's final state is the one at the end of the chart
 
   const std::string& top = (*program)->top()->name;
   printResult(result, top);
+  if (sim) sim->report(std::cout);
   if (options.result && !writeResult(*options.result, result, top)) {
     std::cerr << "scc run: cannot write the result to '" << *options.result << "'\n";
     return kExitInternal;

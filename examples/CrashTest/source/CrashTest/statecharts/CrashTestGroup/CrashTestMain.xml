@@ -23,7 +23,6 @@
 		<RemoteState name="CrashingRemoteState" refuuid="C4A5B7E5-0000-4000-8000-000000000002" proxyName="CrashTestRemoteGroupRemoteStateOfferer" left="100" top="200" boundingSquareSize="200"/>
 		<RemoteState name="Recover" refuuid="5CC0A17E-0000-4000-8000-000000000002" proxyName="SccUtilityRemoteStateOfferer" left="400" top="200" boundingSquareSize="200"/>
 		<EndState name="Recovered" event="Success" left="700" top="200" boundingSquareSize="200"/>
-		<EndState name="DidNotCrash" event="Failure" left="400" top="450" boundingSquareSize="200"/>
 	</Substates>
 	<Events/>
 	<StartState substateName="CrashingRemoteState">

@@ -1,0 +1,89 @@
+#include "scc/cli/CloneCode.h"
+
+#include "scc/cli/GroupCompileFlags.h"
+#include "scc/cli/ToolingLoader.h"
+#include "scc/support/Files.h"
+
+namespace scc::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+SourceLoc fileLoc(Session& session, const fs::path& path) {
+  return {session.sources.addPath(path.string()), 0, 0, 0};
+}
+
+void fillCopy(Session& session, const model::Group& original, clone::OutputFile& f) {
+  std::string error;
+  auto text = readFile(f.source, error);
+  if (!text) {
+    session.diags.report(Rule::IoUnreadable, fileLoc(session, f.source), error);
+    return;
+  }
+  f.contents = std::move(*text);
+  if (f.contents.find(original.name) != std::string::npos) {
+    session.diags.report(
+        Rule::CloneFileCopied, fileLoc(session, f.source),
+        "this file names group '" + original.name +
+            "'; it is not C++, so scc clone copies it unchanged: check it in the clone");
+  }
+}
+
+// Every group whose references change: the one being cloned first, then the others.
+std::vector<tooling::GroupRename> renamesFor(const clone::ClonePlan& plan,
+                                             const clone::PlannedGroup& self) {
+  std::vector<tooling::GroupRename> out{{self.name, self.newName}};
+  for (const clone::PlannedGroup& p : plan.groups) {
+    if (&p != &self && p.action != clone::Action::Leave) out.push_back({p.name, p.newName});
+  }
+  return out;
+}
+
+void rewriteCode(Session& session, const clone::ClonePlan& plan, clone::ClonedGroup& c,
+                 std::vector<clone::OutputFile*>& code) {
+  const model::Group& original = *c.planned->group;
+  std::string error;
+  tooling::Tooling* tool = loadTooling(error);
+  if (tool == nullptr) {
+    session.diags
+        .report(Rule::CloneNoTooling, fileLoc(session, code.front()->source),
+                "group '" + original.name +
+                    "' has C++ user code, which scc clone rewrites with Clang, but " + error)
+        .note("build scc with SCC_WITH_TOOLING=ON (Debian: libclang-19-dev, llvm-19-dev)");
+    return;
+  }
+  TempDir scratch;
+  auto flags = groupCompileFlags(session, original, scratch.path());
+  if (!flags) return;
+  tooling::RewriteJob job;
+  job.groupDir = fs::absolute(original.dir);  // Clang runs each file in its own folder
+  job.compileArgs = *flags;
+  job.renames = renamesFor(plan, *c.planned);
+  for (clone::OutputFile* f : code) {
+    job.files.push_back(fs::absolute(f->source));
+    job.renamedFiles[f->source.filename().string()] = f->path.filename().string();
+  }
+  job.renamedFiles[original.name + "StatechartContext.generated.h"] =
+      c.group.name + "StatechartContext.generated.h";
+  auto texts = tool->rewrite(job, session.sources, session.diags);
+  for (clone::OutputFile* f : code) {
+    auto it = texts.find(fs::absolute(f->source));
+    if (it != texts.end()) f->contents = it->second;
+  }
+}
+
+}  // namespace
+
+void fillCodeAndCopies(Session& session, const clone::ClonePlan& plan,
+                       std::vector<clone::ClonedGroup>& clones) {
+  for (clone::ClonedGroup& c : clones) {
+    std::vector<clone::OutputFile*> code;
+    for (clone::OutputFile& f : c.files) {
+      if (f.kind == clone::FileKind::Copy) fillCopy(session, *c.planned->group, f);
+      if (f.kind == clone::FileKind::Code) code.push_back(&f);
+    }
+    if (!code.empty()) rewriteCode(session, plan, c, code);
+  }
+}
+
+}  // namespace scc::cli

@@ -1,0 +1,58 @@
+#include "scc/cli/GroupCompileFlags.h"
+
+#include <cstdlib>
+
+#include "scc/gen/GroupGenerator.h"
+#include "scc/support/Files.h"
+#include "scc/support/Paths.h"
+
+namespace scc::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+// scc's own headers (runtime/GeneratedState.h, ...): installed, or the source tree.
+fs::path sccIncludeDir() {
+  std::error_code ec;
+  fs::path installed = executableDir() / ".." / "include" / "scc";
+  if (fs::exists(installed / "runtime" / "GeneratedState.h", ec))
+    return fs::weakly_canonical(installed, ec);
+  return SCC_SOURCE_INCLUDE_DIR;
+}
+
+}  // namespace
+
+TempDir::TempDir() {
+  std::string pattern = (fs::temp_directory_path() / "scc-XXXXXX").string();
+  if (::mkdtemp(pattern.data()) != nullptr) path_ = pattern;
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  if (!path_.empty()) fs::remove_all(path_, ec);
+}
+
+std::optional<std::vector<std::string>> groupCompileFlags(Session& session,
+                                                          const model::Group& group,
+                                                          const fs::path& scratch) {
+  auto templates =
+      gen::TemplateSet::load(gen::defaultTemplatesDir(), session.sources, session.diags);
+  if (!templates) return std::nullopt;
+  auto files = gen::generateGroup(session.workspace, group, group.dir, *templates, session.diags);
+  if (!files) return std::nullopt;
+  for (const gen::GeneratedFile& f : *files) {
+    std::string error;
+    fs::create_directories((scratch / f.path).parent_path());
+    if (!writeFileIfChanged(scratch / f.path, f.contents, error)) {
+      session.diags.report(Rule::GenerateWriteFailed,
+                           SourceLoc{session.sources.addPath((scratch / f.path).string()), 0, 0, 0},
+                           error);
+      return std::nullopt;
+    }
+  }
+  return std::vector<std::string>{"-std=c++20", "-I" + (scratch / group.name).string(),
+                                  "-I" + group.dir.string(), "-I" + sccIncludeDir().string(),
+                                  "-I" SCC_EIGEN_INCLUDE_DIR};
+}
+
+}  // namespace scc::cli

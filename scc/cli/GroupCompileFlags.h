@@ -1,0 +1,33 @@
+#pragma once
+// The compiler flags under which a group's user code compiles, as scc_add_statechart_group
+// builds it: its generated headers (written by this to a temporary folder), the user-code
+// folder, scc's runtime headers and Eigen. For clone and lint, which parse the user code.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scc/cli/Session.h"
+
+namespace scc::cli {
+
+// A temporary folder removed with the object.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Generates the group's headers under `scratch` and returns the flags; nullopt (reported)
+// when the group cannot be generated.
+std::optional<std::vector<std::string>> groupCompileFlags(Session& session,
+                                                          const model::Group& group,
+                                                          const std::filesystem::path& scratch);
+
+}  // namespace scc::cli

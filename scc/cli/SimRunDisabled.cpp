@@ -1,0 +1,14 @@
+// SimRun in a build without the simulation (SCC_WITH_SIM=OFF): the options are an error.
+#include "scc/cli/SimRun.h"
+
+namespace scc::cli {
+
+std::unique_ptr<SimRun> SimRun::start(const RunOptions& options, std::string& error) {
+  if (options.scene || options.robot || options.simSpeed)
+    error =
+        "this scc was built without the simulation (SCC_WITH_SIM=OFF): --scene, --robot and "
+        "--sim-speed are not available";
+  return nullptr;
+}
+
+}  // namespace scc::cli

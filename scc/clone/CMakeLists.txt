@@ -1,0 +1,3 @@
+scc_library(scc_clone
+  SOURCES ClonePlan.cpp ConfigurationKeys.cpp GroupCloner.cpp Uuid.cpp PlanText.cpp CloneWriter.cpp
+  PUBLIC_DEPS scc_resolve)

@@ -1,0 +1,43 @@
+#pragma once
+// A scene file (`*.scene.json`): the robot and the world `scc run --scene` simulates. Lengths mm,
+// angles rad, masses kg; paths relative to the scene file:
+//   {
+//     "robot": "youbot.urdf",                      // its side file next to it (youbot.robot.json)
+//     "basePose": {"xyz": [0, 0, 0], "rpy": [0, 0, 0]},
+//     "initialJoints": {"arm_joint_2": 0.3},
+//     "tables": [{"name": "table", "size": [400, 700, 100], "pose": {"xyz": [520, 0, 50]}}],
+//     "boxes":  [{"name": "cube", "size": [40, 40, 40], "mass": 0.1, "pose": {"xyz": [390, 0,
+//     120]}}], "seed": 0
+//   }
+// A table is static; "pose" is the centre of a box. Errors name the file and the place in it.
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scc/support/Expected.h"
+#include "sim_ode/RobotModel.h"
+
+namespace scc::sim {
+
+struct SceneBox {
+  std::string name;
+  Eigen::Vector3f size = Eigen::Vector3f::Zero();
+  float mass = 0;  // 0 for a table
+  Eigen::Matrix4f pose = Eigen::Matrix4f::Identity();
+};
+
+struct Scene {
+  std::filesystem::path file;   // where it was read from ("" for a robot without a scene)
+  std::filesystem::path robot;  // the URDF
+  Eigen::Matrix4f basePose = Eigen::Matrix4f::Identity();
+  JointValues initialJoints;
+  std::vector<SceneBox> tables, boxes;
+  std::uint32_t seed = 0;
+
+  static Expected<Scene> load(const std::filesystem::path& file);
+  // Only a robot, in an empty world (`scc run --robot x.urdf`).
+  static Scene robotOnly(const std::filesystem::path& urdf);
+};
+
+}  // namespace scc::sim

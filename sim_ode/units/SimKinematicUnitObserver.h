@@ -1,0 +1,50 @@
+#pragma once
+// KinematicUnitObserver of a simulated robot: datafields jointangles.<joint> (rad or mm),
+// jointvelocities.<joint> and jointtorques.<joint> (floats), updated from the world's snapshot
+// every `period` steps on the stepping thread, then published so that installed literals are
+// evaluated (only truth changes reach the condition handler).
+#include <memory>
+
+#include "runtime/components/KinematicUnitObserver.h"
+#include "runtime/observers/ObserverBase.h"
+#include "sim_ode/World.h"
+
+namespace scc::sim {
+
+class SimKinematicUnitObserver : public components::KinematicUnitObserver {
+ public:
+  // Registers a step callback on `world`; the destructor removes it.
+  SimKinematicUnitObserver(World& world, std::string name = "KinematicUnitObserver",
+                           int period = 10);
+  ~SimKinematicUnitObserver() override;
+  SimKinematicUnitObserver(const SimKinematicUnitObserver&) = delete;
+  SimKinematicUnitObserver& operator=(const SimKinematicUnitObserver&) = delete;
+
+  // The datafields, for the condition handler.
+  [[nodiscard]] std::shared_ptr<runtime::ObserverBase> observer() const { return observer_; }
+
+  [[nodiscard]] std::map<std::string, float> jointAngles() const override;
+  [[nodiscard]] std::map<std::string, float> jointVelocities() const override;
+  [[nodiscard]] std::map<std::string, float> jointTorques() const override;
+
+  [[nodiscard]] std::string observerName() const override { return observer_->observerName(); }
+  [[nodiscard]] std::vector<std::string> channels() const override { return observer_->channels(); }
+  [[nodiscard]] std::vector<std::string> datafields(const std::string& channel) const override {
+    return observer_->datafields(channel);
+  }
+  [[nodiscard]] std::optional<model::Value> getDatafield(
+      const std::string& channel, const std::string& datafield) const override {
+    return observer_->getDatafield(channel, datafield);
+  }
+
+ private:
+  void update(const Snapshot& s);
+  World& world_;
+  std::shared_ptr<runtime::ObserverBase> observer_;
+  int period_;
+  // Field handles by joint slot (the snapshot's joint order).
+  std::vector<std::uint32_t> angles_, velocities_, torques_;
+  int callback_ = 0;
+};
+
+}  // namespace scc::sim

@@ -1,0 +1,16 @@
+# Simulation tests (label sim): the ODE world, the robot models, the components over it, and the
+# pick-and-place chart run end to end by scc.
+add_executable(scc_sim_tests JointControlTest.cpp DeterminismTest.cpp GraspTest.cpp RobotModelTest.cpp
+                             ShippedRobotsTest.cpp SimComponentsTest.cpp)
+target_link_libraries(scc_sim_tests PRIVATE scc_sim_units GTest::gtest_main)
+target_compile_definitions(scc_sim_tests PRIVATE SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+scc_warnings(scc_sim_tests)
+gtest_discover_tests(scc_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim TIMEOUT 120)
+
+add_test(NAME sim.pick-and-place
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pick-and-place.sh $<TARGET_FILE:scc> ${PROJECT_SOURCE_DIR} ${SCC_EXAMPLE_PLUGIN_DIR})
+set_tests_properties(sim.pick-and-place PROPERTIES LABELS sim TIMEOUT 180)
+
+add_test(NAME sim.skills
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/skills.sh $<TARGET_FILE:scc> ${PROJECT_SOURCE_DIR} ${SCC_EXAMPLE_PLUGIN_DIR})
+set_tests_properties(sim.skills PROPERTIES LABELS sim TIMEOUT 180)

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The skills of examples/RobotSkills run on their own by scc on the simulated YouBot: MoveJoints
+# succeeds with the joint at its target, fails at once on an unknown joint, and times out with
+# a reason when a target lies beyond a joint limit; CloseHand with requireObject fails on an
+# empty hand; MovePlatform gets the platform to a pose or times out with the distance left. Usage: skills.sh SCC SOURCE_DIR PLUGIN_DIR
+set -euo pipefail
+scc=$1 src=$2 plugins=$3
+skills=$src/examples/RobotSkills/source/RobotSkills/statecharts
+sim=(--scene "$src/examples/robots/youbot-table.scene.json" --sim-speed max --plugin-path "$plugins")
+fails=0
+fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+# expect NAME STATUS PATTERN -- scc run arguments: the exit status and a line of the output.
+expect() {
+  local name=$1 status=$2 pattern=$3
+  shift 4
+  local out rc=0
+  out=$("$scc" run "${sim[@]}" "$@" 2>&1) || rc=$?
+  if [[ $rc -ne $status ]]; then fail "$name: exit status $rc, expected $status"$'\n'"$out"; return; fi
+  if ! grep -qE -- "$pattern" <<<"$out"; then fail "$name: no line matching '$pattern' in"$'\n'"$out"; return; fi
+  echo "ok: $name"
+}
+
+mc=$skills/MotionControlGroup/MotionControlGroup.scgxml
+hg=$skills/HandGroup/HandGroup.scgxml
+expect "MoveJoints reaches its target" 0 '^sim: joint arm_joint_1 = 0\.(49|50|51)' -- \
+  "$mc" MoveJoints -i 'jointTargets={"arm_joint_1": 0.5}'
+expect "MoveJoints on an unknown joint" 3 "no movable joint 'arm_joint_9'" -- \
+  "$mc" MoveJoints -i 'jointTargets={"arm_joint_9": 0.5}'
+expect "MoveJoints beyond a limit times out" 3 'not within 0.02 of the targets after 300 ms: arm_joint_2 at 1\.(4|5)[0-9]* \(target 3\)' -- \
+  "$mc" MoveJoints -i 'jointTargets={"arm_joint_2": 3.0}' -i timeoutMs=300
+expect "CloseHand on nothing, requireObject" 3 "hand 'Gripper' closed on nothing" -- \
+  "$hg" CloseHand -i requireObject=true
+expect "OpenHand on an unknown hand" 3 "no hand 'Hand9'" -- "$hg" OpenHand -i 'hand="Hand9"'
+pg=$skills/PlatformGroup/PlatformGroup.scgxml
+expect "MovePlatform drives to a pose" 0 '^sim: platform at \((49[0-9]|50[0-9])\.[0-9], (19[0-9]|20[0-9])\.[0-9]\) mm, yaw 0\.(4[5-9]|5[0-5])' -- \
+  "$pg" MovePlatform -i x=500 -i y=200 -i yaw=0.5
+expect "MovePlatform times out" 3 'MovePlatform: [0-9.]+ mm and [0-9.]+ rad from the target after 50 ms' -- \
+  "$pg" MovePlatform -i x=5000 -i timeoutMs=50
+expect "StopRobot" 0 '^end state: Success' -- "$mc" StopRobot
+[[ $fails -eq 0 ]]
