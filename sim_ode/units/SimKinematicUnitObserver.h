@@ -6,12 +6,12 @@
 #include <memory>
 
 #include "runtime/components/KinematicUnitObserver.h"
-#include "runtime/observers/ObserverBase.h"
 #include "sim_ode/World.h"
+#include "sim_ode/units/ObserverBacked.h"
 
 namespace scc::sim {
 
-class SimKinematicUnitObserver : public components::KinematicUnitObserver {
+class SimKinematicUnitObserver : public ObserverBacked<components::KinematicUnitObserver> {
  public:
   // Registers a step callback on `world`; the destructor removes it.
   SimKinematicUnitObserver(World& world, std::string name = "KinematicUnitObserver",
@@ -20,27 +20,13 @@ class SimKinematicUnitObserver : public components::KinematicUnitObserver {
   SimKinematicUnitObserver(const SimKinematicUnitObserver&) = delete;
   SimKinematicUnitObserver& operator=(const SimKinematicUnitObserver&) = delete;
 
-  // The datafields, for the condition handler.
-  [[nodiscard]] std::shared_ptr<runtime::ObserverBase> observer() const { return observer_; }
-
   [[nodiscard]] std::map<std::string, float> jointAngles() const override;
   [[nodiscard]] std::map<std::string, float> jointVelocities() const override;
   [[nodiscard]] std::map<std::string, float> jointTorques() const override;
 
-  [[nodiscard]] std::string observerName() const override { return observer_->observerName(); }
-  [[nodiscard]] std::vector<std::string> channels() const override { return observer_->channels(); }
-  [[nodiscard]] std::vector<std::string> datafields(const std::string& channel) const override {
-    return observer_->datafields(channel);
-  }
-  [[nodiscard]] std::optional<model::Value> getDatafield(
-      const std::string& channel, const std::string& datafield) const override {
-    return observer_->getDatafield(channel, datafield);
-  }
-
  private:
   void update(const Snapshot& s);
   World& world_;
-  std::shared_ptr<runtime::ObserverBase> observer_;
   int period_;
   // Field handles by joint slot (the snapshot's joint order).
   std::vector<std::uint32_t> angles_, velocities_, torques_;

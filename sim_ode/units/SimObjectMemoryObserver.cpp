@@ -5,9 +5,7 @@
 namespace scc::sim {
 
 SimObjectMemoryObserver::SimObjectMemoryObserver(World& world, std::string name, int period)
-    : world_(world),
-      observer_(std::make_shared<runtime::ObserverBase>(std::move(name))),
-      period_(period) {
+    : ObserverBacked(std::move(name)), world_(world), period_(period) {
   if (period_ < 1) throw std::invalid_argument("observer period must be at least one step");
   const Snapshot s = world_.snapshot();
   for (std::size_t i = 0; i < s.layout->objects.size(); ++i) {
