@@ -2,6 +2,7 @@
 // Internal to the runtime: what the current thread is doing. A thread processing a level
 // defers the processing of other levels it posts to until it has released its lock (see
 // Statechart.h); a run() thread remembers the visit it belongs to.
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -22,8 +23,38 @@ struct DispatchState {
   std::vector<PendingDrain> pending;
   const Instance* runInstance = nullptr;  // set while this thread executes a run()
   std::uint64_t runGeneration = 0;
+  // The chart of this thread's outermost post(): its destructor waits until no thread is in it.
+  std::atomic<const Statechart*> inside{nullptr};
 };
 
-DispatchState& dispatchState();
+// The calling thread's state, created on its first use and freed when the thread exits. A plain
+// __thread pointer in the initial-exec model: reading it is one instruction, where a
+// thread_local object with a destructor costs a call to __tls_get_addr for its guard.
+extern __thread DispatchState* gDispatchState __attribute__((tls_model("initial-exec")));
+DispatchState& createDispatchState();
+inline DispatchState& dispatchState() {
+  DispatchState* ds = gDispatchState;
+  return ds != nullptr ? *ds : createDispatchState();
+}
+// Returns when no thread is inside an outermost post() to `chart` any more.
+void waitForThreadsInside(const Statechart* chart);
+
+// Marks the calling thread as inside `chart` for the scope of an outermost post(). Two plain
+// stores: the destructor learns of the thread through the synchronisation that told it the run
+// is over (the result's mutex, a level's lock), so no atomic read-modify-write is needed here.
+class InsideChart {
+ public:
+  InsideChart(DispatchState& ds, const Statechart* chart) : ds_(ds.depth == 0 ? &ds : nullptr) {
+    if (ds_ != nullptr) ds.inside.store(chart, std::memory_order_relaxed);  // else nested
+  }
+  ~InsideChart() {
+    if (ds_ != nullptr) ds_->inside.store(nullptr, std::memory_order_release);
+  }
+  InsideChart(const InsideChart&) = delete;
+  InsideChart& operator=(const InsideChart&) = delete;
+
+ private:
+  DispatchState* ds_;
+};
 
 }  // namespace scc::runtime

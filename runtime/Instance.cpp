@@ -16,11 +16,9 @@ Instance::Instance(const StateSpec& s, Instance* p, std::uint32_t index, std::st
 
 Instance::~Instance() = default;
 
-Instance& Instance::child(std::uint32_t index) {
-  if (!children_[index]) {
-    const SubstateSpec& sub = spec.substates[index];
-    children_[index] = std::make_unique<Instance>(*sub.state, this, index, path + "/" + sub.name);
-  }
+Instance& Instance::createChild(std::uint32_t index) {
+  const SubstateSpec& sub = spec.substates[index];
+  children_[index] = std::make_unique<Instance>(*sub.state, this, index, path + "/" + sub.name);
   return *children_[index];
 }
 

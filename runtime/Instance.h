@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "runtime/Event.h"
+#include "runtime/LevelMutex.h"
 #include "runtime/Program.h"
 #include "runtime/RingQueue.h"
 
@@ -25,7 +26,9 @@ struct ParamValues {
   std::vector<Value> values;
   void resize(std::size_t n) { values.resize(n); }
   void reset() {
-    for (Value& v : values) v = Value();
+    for (Value& v : values) {
+      if (v.isSet()) v.reset();
+    }
   }
 };
 
@@ -36,16 +39,17 @@ struct Level {
   std::mutex queueMutex;  // leaf lock: guards `queue` only
   RingQueue<Event> queue;
   std::atomic<std::uint32_t> queued{0};  // queue.size(), readable without the lock
-  std::mutex processMutex;  // held while a thread processes or breaks this level
-  std::atomic<std::thread::id> owner{};  // the thread holding processMutex
+  LevelMutex processMutex;               // held while a thread processes or breaks this level
   // Counters, written only by the thread holding processMutex (so no read-modify-write).
   std::atomic<std::uint64_t> processed{0};
   std::atomic<std::uint64_t> dropped{0};
-  void count(std::atomic<std::uint64_t>& c) { c.store(c.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed); }
+  void count(std::atomic<std::uint64_t>& c) {
+    c.store(c.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+  }
 };
 
 class Instance {
-public:
+ public:
   Instance(const StateSpec& spec, Instance* parent, std::uint32_t indexInParent, std::string path);
   ~Instance();
   Instance(const Instance&) = delete;
@@ -70,12 +74,14 @@ public:
   std::atomic<bool> remoteDone{false};
   std::uint64_t remoteHandle = 0;
   RemoteStates* remoteVia = nullptr;  // who runs the visit: the chart's RemoteStates, or in-process
-  std::mutex conditionMutex;                    // guards conditionHandles (run() may install)
+  std::mutex conditionMutex;          // guards conditionHandles (run() may install)
   std::vector<std::uint64_t> conditionHandles;  // conditions installed for this visit
   std::chrono::steady_clock::time_point enteredAt;
 
   // The instance of substate `index`, created on first use.
-  Instance& child(std::uint32_t index);
+  Instance& child(std::uint32_t index) {
+    return children_[index] ? *children_[index] : createChild(index);
+  }
   // Calls f on every child instance created so far (for counters; call when quiescent).
   template <typename F>
   void forEachChild(F&& f) const {
@@ -87,10 +93,12 @@ public:
     return activeChild == kNone ? nullptr : children_[activeChild].get();
   }
   [[nodiscard]] bool isVisit(std::uint64_t g) const {
-    return active.load(std::memory_order_acquire) && generation.load(std::memory_order_acquire) == g;
+    return active.load(std::memory_order_acquire) &&
+           generation.load(std::memory_order_acquire) == g;
   }
 
-private:
+ private:
+  Instance& createChild(std::uint32_t index);
   std::vector<std::unique_ptr<Instance>> children_;
 };
 

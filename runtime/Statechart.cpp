@@ -14,14 +14,6 @@
 namespace scc::runtime {
 
 namespace {
-// initial-exec: libscc_runtime is always loaded with the program (plugins depend on it), and
-// this keeps the thread-local access a single instruction on the dispatch path.
-thread_local DispatchState tDispatch __attribute__((tls_model("initial-exec")));
-}  // namespace
-
-DispatchState& dispatchState() { return tDispatch; }
-
-namespace {
 
 double millisSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -29,29 +21,28 @@ double millisSince(std::chrono::steady_clock::time_point t) {
 
 // Holds a level's process lock for the current thread (top-down acquisition only).
 class LevelLock {
-public:
+ public:
   explicit LevelLock(Level& level) : level_(level) {
     level_.processMutex.lock();
-    level_.owner.store(std::this_thread::get_id(), std::memory_order_relaxed);
     ++dispatchState().depth;
   }
   ~LevelLock() {
     --dispatchState().depth;
-    level_.owner.store(std::thread::id(), std::memory_order_relaxed);
     level_.processMutex.unlock();
   }
   LevelLock(const LevelLock&) = delete;
   LevelLock& operator=(const LevelLock&) = delete;
 
-private:
+ private:
   Level& level_;
 };
 
 // Locks an instance's parameters when a run() thread may touch them.
 class ParamGuard {
-public:
+ public:
   explicit ParamGuard(Instance& i)
-      : mutex_(i.spec.hasRun || i.remote.load(std::memory_order_relaxed) ? &i.paramMutex : nullptr) {
+      : mutex_(i.spec.hasRun || i.remote.load(std::memory_order_relaxed) ? &i.paramMutex
+                                                                         : nullptr) {
     if (mutex_ != nullptr) mutex_->lock();
   }
   ~ParamGuard() {
@@ -60,7 +51,7 @@ public:
   ParamGuard(const ParamGuard&) = delete;
   ParamGuard& operator=(const ParamGuard&) = delete;
 
-private:
+ private:
   std::mutex* mutex_;
 };
 
@@ -83,7 +74,7 @@ Statechart::~Statechart() {
   pool_.waitIdle(std::chrono::seconds(5));
   // A thread of someone else's (a remote visit's reply, a test) may have finished the run with
   // its post() and still be on its way out of the levels it processed: let it leave first.
-  while (posting_.load(std::memory_order_acquire) != 0) std::this_thread::yield();
+  waitForThreadsInside(this);
 }
 
 StatechartContext& Statechart::context(const GroupRuntime& group) {
@@ -94,7 +85,9 @@ StatechartContext& Statechart::context(const GroupRuntime& group) {
   return *contexts_.emplace_back(std::make_unique<StatechartContext>(group, components_));
 }
 
-Level& Statechart::levelOf(const Instance& source) { return source.parent != nullptr ? *source.parent->level : top_; }
+Level& Statechart::levelOf(const Instance& source) {
+  return source.parent != nullptr ? *source.parent->level : top_;
+}
 
 // --- starting, waiting, stopping -------------------------------------------------------------
 
@@ -170,20 +163,18 @@ void Statechart::stop(RunResult::Outcome why) {
 
 void Statechart::post(Event e) {
   DispatchState& ds = dispatchState();
-  // Only the outermost post of a thread counts; nested ones run inside it.
-  PostingGuard posting(ds.depth == 0 ? &posting_ : nullptr);
+  InsideChart inside(ds, this);  // for ~Statechart
   if (trace_ != nullptr) trace_->eventSent(e);
   Instance* parent = e.source->parent;
   Level& level = levelOf(*e.source);
   // Fast path: nothing is queued before this event and the level is free; process it here,
   // without a trip through the queue.
-  if (ds.depth == 0 && level.queued.load(std::memory_order_acquire) == 0 && level.processMutex.try_lock()) {
-    level.owner.store(std::this_thread::get_id(), std::memory_order_relaxed);
+  if (ds.depth == 0 && level.queued.load(std::memory_order_acquire) == 0 &&
+      level.processMutex.try_lock()) {
     ++ds.depth;
     dispatch(level, parent, e);
-    processQueue(level, parent);
+    if (level.queued.load(std::memory_order_acquire) != 0) processQueue(level, parent);
     --ds.depth;
-    level.owner.store(std::thread::id(), std::memory_order_relaxed);
     level.processMutex.unlock();
     if (level.queued.load(std::memory_order_acquire) != 0) drain(level, parent);
     if (!ds.pending.empty()) drainPending();
@@ -207,7 +198,8 @@ void Statechart::drainPending() {
   }
 }
 
-void Statechart::dispatch(Level& level, Instance* parent, Event& e) {
+inline __attribute__((always_inline)) void Statechart::dispatch(Level& level, Instance* parent,
+                                                                Event& e) {
   if (parent != nullptr) {
     process(level, *parent, e);
   } else {
@@ -231,13 +223,12 @@ void Statechart::processQueue(Level& level, Instance* parent) {
 void Statechart::drain(Level& level, Instance* parent) {
   while (true) {
     if (!level.processMutex.try_lock()) return;  // its holder re-checks the queue after unlocking
-    level.owner.store(std::this_thread::get_id(), std::memory_order_relaxed);
     ++dispatchState().depth;
     processQueue(level, parent);
     --dispatchState().depth;
-    level.owner.store(std::thread::id(), std::memory_order_relaxed);
     level.processMutex.unlock();
-    if (level.queued.load(std::memory_order_acquire) == 0) return;  // else one arrived while we unlocked
+    if (level.queued.load(std::memory_order_acquire) == 0)
+      return;  // else one arrived while we unlocked
   }
 }
 
@@ -270,12 +261,13 @@ std::uint64_t Statechart::eventsDropped() const {
   return dropped;
 }
 
-// --- processing -----------------------------------------------------------------------------------
+// --- processing
+// -----------------------------------------------------------------------------------
 
 void Statechart::process(Level& level, Instance& parent, Event& e) {
   Instance& source = *e.source;
-  if (!parent.active.load(std::memory_order_acquire) || parent.activeChild != source.indexInParent ||
-      !source.isVisit(e.generation)) {
+  if (!parent.active.load(std::memory_order_acquire) ||
+      parent.activeChild != source.indexInParent || !source.isVisit(e.generation)) {
     drop(level, e, "the state it is for was left");
     return;
   }
@@ -312,10 +304,12 @@ void Statechart::processTop(Event& e) {
   result.outcome = e.id == kFailure ? RunResult::Outcome::Failed : RunResult::Outcome::Finished;
   result.reason = e.reason;
   if (result.reason.empty() && e.id == kFailure) {
-    result.reason = "'" + r.path + "' reached its end state '" + result.endState + "', whose event is Failure";
+    result.reason =
+        "'" + r.path + "' reached its end state '" + result.endState + "', whose event is Failure";
   }
   for (std::size_t k = 0; k < r.spec.outputs.size(); ++k) {
-    if (r.outputs.values[k].isSet()) result.outputs.emplace_back(r.spec.outputs.params[k].name, r.outputs.values[k]);
+    if (r.outputs.values[k].isSet())
+      result.outputs.emplace_back(r.spec.outputs.params[k].name, r.outputs.values[k]);
   }
   result.durationMs = millisSince(started_);
   resetParameters(r);
@@ -344,7 +338,11 @@ void Statechart::unhandledFailure(Instance& parent, Instance& source, const Even
   post(std::move(up));
 }
 
-void Statechart::takeTransition(Instance& parent, Instance& source, const TransitionSpec& t, const Event& e) {
+// Only process() calls it, for every transition.
+inline __attribute__((always_inline)) void Statechart::takeTransition(Instance& parent,
+                                                                      Instance& source,
+                                                                      const TransitionSpec& t,
+                                                                      const Event& e) {
   leave(source, false);
   std::string error;
   const SubstateSpec& target = parent.spec.substates[t.to];
@@ -359,7 +357,8 @@ void Statechart::takeTransition(Instance& parent, Instance& source, const Transi
       copy(t.intoTarget, parent, &source, &e, next->nextInputs, error);
     }
   }
-  if (trace_ != nullptr) trace_->transition(parent, parent.spec.substates[t.from].name, target.name, e);
+  if (trace_ != nullptr)
+    trace_->transition(parent, parent.spec.substates[t.from].name, target.name, e);
   if (target.kind == SubstateKind::End) {
     resetParameters(source);
     parent.activeChild = kNone;
@@ -384,19 +383,24 @@ void Statechart::enterRemote(Instance& i, std::uint64_t g) {
   const StateSpec& spec = i.spec;
   RemoteStates::Parameters inputs;
   for (std::size_t k = 0; k < spec.inputs.size(); ++k) {
-    if (i.inputs.values[k].isSet()) inputs.emplace_back(spec.inputs.params[k].name, i.inputs.values[k]);
+    if (i.inputs.values[k].isSet())
+      inputs.emplace_back(spec.inputs.params[k].name, i.inputs.values[k]);
   }
   visitRemote(i, g, *remote_, spec.group->name, spec.name, inputs);
 }
 
-void Statechart::visitRemote(Instance& i, std::uint64_t g, RemoteStates& via, const std::string& group,
-                             const std::string& state, const RemoteStates::Parameters& inputs) {
+void Statechart::visitRemote(Instance& i, std::uint64_t g, RemoteStates& via,
+                             const std::string& group, const std::string& state,
+                             const RemoteStates::Parameters& inputs) {
   i.remote.store(true, std::memory_order_relaxed);
   i.remoteDone.store(false, std::memory_order_relaxed);
   i.remoteVia = &via;
-  i.remoteHandle = via.enter(group, state, inputs,
-                             [this, &i, g](const std::string& event, RemoteStates::Parameters outputs,
-                                           const std::string& reason) { remoteFinished(i, g, event, std::move(outputs), reason); });
+  i.remoteHandle =
+      via.enter(group, state, inputs,
+                [this, &i, g](const std::string& event, RemoteStates::Parameters outputs,
+                              const std::string& reason) {
+                  remoteFinished(i, g, event, std::move(outputs), reason);
+                });
 }
 
 // A DynamicRemoteState (paper 3.3.8): its inputs name the target (proxyName, stateName); the
@@ -411,7 +415,9 @@ void Statechart::enterDynamic(Instance& i, std::uint64_t g) {
     return;
   }
   if (library_ == nullptr) {
-    fail(i, g, where + " cannot be entered: this run has no state library to find '" + *stateName + "' in");
+    fail(i, g,
+         where + " cannot be entered: this run has no state library to find '" + *stateName +
+             "' in");
     return;
   }
   std::string group = library_->groupOfOfferer(*proxyName);
@@ -421,7 +427,8 @@ void Statechart::enterDynamic(Instance& i, std::uint64_t g) {
   }
   auto target = library_->program(group, *stateName);
   if (!target) {
-    fail(i, g, where + ": cannot enter '" + group + "::" + *stateName + "': " + target.error().message);
+    fail(i, g,
+         where + ": cannot enter '" + group + "::" + *stateName + "': " + target.error().message);
     return;
   }
   std::string mismatch = dynamicMismatch(i, *(*target)->top(), group + "::" + *stateName);
@@ -431,14 +438,16 @@ void Statechart::enterDynamic(Instance& i, std::uint64_t g) {
   }
   RemoteStates::Parameters inputs;
   for (std::size_t k = 2; k < i.spec.inputs.size(); ++k) {
-    if (i.inputs.values[k].isSet()) inputs.emplace_back(i.spec.inputs.params[k].name, i.inputs.values[k]);
+    if (i.inputs.values[k].isSet())
+      inputs.emplace_back(i.spec.inputs.params[k].name, i.inputs.values[k]);
   }
   if (trace_ != nullptr) trace_->note("dynamic.resolved", i.path, group + "::" + *stateName);
   bool remote = remote_ != nullptr && remote_->isRemote(group);
   visitRemote(i, g, remote ? *remote_ : localVisits(), group, *stateName, inputs);
 }
 
-std::string Statechart::dynamicMismatch(const Instance& i, const StateSpec& target, const std::string& name) const {
+std::string Statechart::dynamicMismatch(const Instance& i, const StateSpec& target,
+                                        const std::string& name) const {
   std::vector<std::string> mapped;
   for (std::size_t k = 2; k < i.spec.inputs.size(); ++k) {
     const Value& v = i.inputs.values[k];
@@ -449,12 +458,14 @@ std::string Statechart::dynamicMismatch(const Instance& i, const StateSpec& targ
     if (slot == kNone) return "the target '" + name + "' has no input '" + input + "'";
     const ParamSpec& p = target.inputs.params[slot];
     if (v.kind() != p.type.kind || (p.type.isContainer() && v.type() != p.type)) {
-      return "input '" + input + "' of the target '" + name + "' must be " + p.type.docName() + ", got " +
-             v.type().docName();
+      return "input '" + input + "' of the target '" + name + "' must be " + p.type.docName() +
+             ", got " + v.type().docName();
     }
   }
   for (const ParamSpec& p : target.inputs.params) {
-    if (p.optional || p.defaultValue || std::find(mapped.begin(), mapped.end(), p.name) != mapped.end()) continue;
+    if (p.optional || p.defaultValue ||
+        std::find(mapped.begin(), mapped.end(), p.name) != mapped.end())
+      continue;
     return "the target '" + name + "' requires input '" + p.name + "' (" + p.type.docName() +
            "), which is not mapped";
   }
@@ -509,40 +520,25 @@ void Statechart::remoteFinished(Instance& i, std::uint64_t g, const std::string&
   }
   auto id = program_->findEvent(event);
   e.id = id ? *id : kFailure;
-  if (!id) e.reason = "remote state '" + i.path + "' ended with event '" + event + "', which this statechart does not know";
+  if (!id)
+    e.reason = "remote state '" + i.path + "' ended with event '" + event +
+               "', which this statechart does not know";
   post(std::move(e));
 }
 
-// --- entering and leaving -------------------------------------------------------------------------
+// --- entering and leaving
+// -------------------------------------------------------------------------
 
-void Statechart::enter(Instance& i, const std::string& copyError) {
+void Statechart::enter(Instance& i, std::string& error) {
   // Only the thread that holds the parent's level enters a state: a plain increment will do.
   std::uint64_t g = i.generation.load(std::memory_order_relaxed) + 1;
   const StateSpec& spec = i.spec;
-  std::string error = copyError;
   {
     ParamGuard guard(i);
     std::swap(i.inputs, i.nextInputs);
-    for (std::size_t k = 0; k < spec.inputs.size(); ++k) {
-      const ParamSpec& p = spec.inputs.params[k];
-      Value& v = i.inputs.values[k];
-      if (!v.isSet() && p.defaultValue) v = *p.defaultValue;
-      if (!error.empty() || (spec.dynamic && p.optional)) continue;  // the target checks those
-      if (!v.isSet()) {
-        if (!p.optional) {
-          error = "state '" + i.path + "': required input '" + p.name + "' (" + p.type.docName() +
-                  ") has no value: it is not mapped and has no default for profile '" + program_->profile() + "'";
-        }
-      } else if (v.kind() != p.type.kind || (p.type.isContainer() && v.type() != p.type)) {
-        error = typeMismatch(i.path, p, v);
-      }
-    }
-    for (std::size_t k = 0; k < spec.locals.size(); ++k) {
-      if (spec.locals.params[k].defaultValue) i.locals.values[k] = *spec.locals.params[k].defaultValue;
-    }
-    for (std::size_t k = 0; k < spec.outputs.size(); ++k) {
-      if (spec.outputs.params[k].defaultValue) i.outputs.values[k] = *spec.outputs.params[k].defaultValue;
-    }
+    checkInputs(i, error);
+    applyDefaults(spec.locals, i.locals);
+    applyDefaults(spec.outputs, i.outputs);
   }
   i.activeChild = kNone;
   i.userEntered = false;
@@ -615,14 +611,17 @@ std::string Statechart::addCondition(Instance& i, std::uint64_t g, const Conditi
     if (std::uint32_t k = i.spec.locals.find(name); k != kNone) return i.locals.values[k];
     return std::nullopt;
   };
-  std::uint64_t handle = conditions_->install(c, owner, [this, &i, g, event] {
-    if (!i.isVisit(g)) return;
-    Event e;
-    e.id = event;
-    e.source = &i;
-    e.generation = g;
-    post(std::move(e));
-  }, why);
+  std::uint64_t handle = conditions_->install(
+      c, owner,
+      [this, &i, g, event] {
+        if (!i.isVisit(g)) return;
+        Event e;
+        e.id = event;
+        e.source = &i;
+        e.generation = g;
+        post(std::move(e));
+      },
+      why);
   if (handle == 0) return "state '" + i.path + "': condition '" + c.expression + "': " + why;
   std::lock_guard lock(i.conditionMutex);
   if (!i.isVisit(g)) {
@@ -633,9 +632,12 @@ std::string Statechart::addCondition(Instance& i, std::uint64_t g, const Conditi
   return {};
 }
 
-void Statechart::installCondition(Instance& i, std::uint64_t g, EventId event, const std::string& expression) {
+void Statechart::installCondition(Instance& i, std::uint64_t g, EventId event,
+                                  const std::string& expression) {
   auto term = model::parseConditionTerm(expression);
-  if (!term) throw std::invalid_argument("condition '" + expression + "' does not parse: " + term.error().message);
+  if (!term)
+    throw std::invalid_argument("condition '" + expression +
+                                "' does not parse: " + term.error().message);
   std::string why = addCondition(i, g, ConditionSpec{event, expression, std::move(*term)});
   if (!why.empty()) throw std::runtime_error(why);
 }
@@ -706,10 +708,12 @@ void Statechart::leave(Instance& i, bool broken) {
     if (trace_ != nullptr) trace_->stateLeft(i, broken, millisSince(i.enteredAt));
     return;
   }
-  {
+  if (i.spec.hasRun) {
+    // A run() may install conditions while the state is left; phases run on this thread.
     std::lock_guard lock(i.conditionMutex);
-    for (std::uint64_t handle : i.conditionHandles) conditions_->remove(handle);
-    i.conditionHandles.clear();
+    removeConditions(i);
+  } else if (!i.conditionHandles.empty()) {
+    removeConditions(i);
   }
   if (i.user && i.userEntered) {
     i.userEntered = false;
@@ -720,12 +724,60 @@ void Statechart::leave(Instance& i, bool broken) {
         i.user->onExit();
       }
     } catch (const std::exception& ex) {
-      if (trace_ != nullptr) trace_->note(broken ? "onBreak.exception" : "onExit.exception", i.path, ex.what());
+      if (trace_ != nullptr)
+        trace_->note(broken ? "onBreak.exception" : "onExit.exception", i.path, ex.what());
     } catch (...) {
-      if (trace_ != nullptr) trace_->note(broken ? "onBreak.exception" : "onExit.exception", i.path, "unknown");
+      if (trace_ != nullptr)
+        trace_->note(broken ? "onBreak.exception" : "onExit.exception", i.path, "unknown");
     }
   }
   if (trace_ != nullptr) trace_->stateLeft(i, broken, millisSince(i.enteredAt));
+}
+
+void Statechart::checkInputs(Instance& i, std::string& error) const {
+  // Raw pointers and a hoisted count: writing a Value must not make the compiler reload the
+  // tables on every iteration.
+  const StateSpec& spec = i.spec;
+  const ParamSpec* params = spec.inputs.params.data();
+  Value* values = i.inputs.values.data();
+  const std::size_t n = spec.inputs.size();
+  // The common case, every input mapped with its own (non-container) type, in one tight loop;
+  // anything else takes the full loop below, which also applies the defaults.
+  if (error.empty()) {
+    std::size_t k = 0;
+    while (k < n && values[k].kind() == params[k].type.kind && !params[k].type.isContainer())
+      ++k;
+    if (k == n) return;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const ParamSpec& p = params[k];
+    Value& v = values[k];
+    if (!v.isSet() && p.defaultValue) v = *p.defaultValue;
+    if (!error.empty() || (spec.dynamic && p.optional)) continue;  // the target checks those
+    if (!v.isSet()) {
+      if (!p.optional) {
+        error = "state '" + i.path + "': required input '" + p.name + "' (" + p.type.docName() +
+                ") has no value: it is not mapped and has no default for profile '" +
+                program_->profile() + "'";
+      }
+    } else if (v.kind() != p.type.kind || (p.type.isContainer() && v.type() != p.type)) {
+      error = typeMismatch(i.path, p, v);
+    }
+  }
+}
+
+void Statechart::applyDefaults(const ParamTable& table, ParamValues& values) {
+  const ParamSpec* params = table.params.data();
+  Value* v = values.values.data();
+  for (std::size_t k = 0, n = table.size(); k < n; ++k) {
+    if (params[k].defaultValue) v[k] = *params[k].defaultValue;
+  }
+}
+
+void Statechart::removeConditions(Instance& i) {
+  for (std::uint64_t handle : i.conditionHandles)
+    conditions_->remove(handle);
+  i.conditionHandles.clear();
 }
 
 void Statechart::resetParameters(Instance& i) {
@@ -746,49 +798,82 @@ void Statechart::fail(Instance& i, std::uint64_t g, std::string reason) {
 
 // --- parameter copies --------------------------------------------------------------------------
 
-bool Statechart::copy(const std::vector<Copy>& copies, Instance& parent, Instance* source, const Event* e,
-                      ParamValues& target, std::string& error) {
-  for (const Copy& c : copies) {
-    const Value* from = nullptr;
-    std::optional<Value> owned;
-    switch (c.source) {
-      case CopySource::ParentInput: from = &parent.inputs.values[c.from]; break;
-      case CopySource::ParentLocal: from = &parent.locals.values[c.from]; break;
-      case CopySource::SourceOutput:
-        if (source != nullptr) from = &source->outputs.values[c.from];
-        break;
-      case CopySource::Constant: from = &program_->constant(c.from); break;
-      case CopySource::EventParam:
-        if (e != nullptr) {
-          const std::string& name = program_->name(c.from);
-          for (const auto& [n, v] : e->params) {
-            if (n == name) from = &v;
-          }
+// Both are on the path of every transition: inlined into copy() and its callers.
+inline __attribute__((always_inline)) const Value* Statechart::sourceValue(const Copy& c,
+                                                                           Instance& parent,
+                                                                           Instance* source,
+                                                                           const Event* e) const {
+  switch (c.source) {
+    case CopySource::ParentInput:
+      return &parent.inputs.values[c.from];
+    case CopySource::ParentLocal:
+      return &parent.locals.values[c.from];
+    case CopySource::SourceOutput:
+      return source != nullptr ? &source->outputs.values[c.from] : nullptr;
+    case CopySource::Constant:
+      return &program_->constant(c.from);
+    case CopySource::EventParam:
+      if (e != nullptr) {
+        const std::string& name = program_->name(c.from);
+        for (const auto& [n, v] : e->params) {
+          if (n == name) return &v;
         }
-        break;
-      case CopySource::DataField:
-        if (datafields_ != nullptr) owned = datafields_->read(program_->name(c.from));
-        if (owned) {
-          from = &*owned;
-        } else if (error.empty()) {
-          error = "datafield '" + program_->name(c.from) + "' is not available";
-        }
-        break;
-    }
-    if (from == nullptr || !from->isSet()) continue;  // unset sources leave the target unset
-    if (c.convert) {
-      owned = convertValue(*c.convert, *from);
-      if (!owned && error.empty()) {
-        error = "cannot convert " + from->type().docName() + " with '" +
-                std::string(model::knownConversions()[static_cast<std::size_t>(*c.convert)].name) + "'";
       }
-      if (!owned) continue;
-      from = &*owned;
+      return nullptr;
+    case CopySource::DataField:
+      return nullptr;  // read by copySlow()
+  }
+  return nullptr;
+}
+
+inline __attribute__((always_inline)) bool Statechart::copy(const std::vector<Copy>& copies,
+                                                            Instance& parent, Instance* source,
+                                                            const Event* e, ParamValues& target,
+                                                            std::string& error) {
+  // The common copies (a parameter to a parameter) stay in this loop; datafields and
+  // conversions build temporaries and messages, so they go to copySlow().
+  for (const Copy& c : copies) {
+    if (c.convert || c.source == CopySource::DataField) {
+      copySlow(c, parent, source, e, target, error);
+      continue;
     }
-    // Types are checked where the value arrives: entering the target checks its inputs.
-    target.values[c.to] = *from;
+    const Value* from = sourceValue(c, parent, source, e);
+    // Unset sources leave the target unset. Types are checked where the value arrives:
+    // entering the target checks its inputs.
+    if (from != nullptr && from->isSet()) target.values[c.to] = *from;
   }
   return error.empty();
+}
+
+void Statechart::copySlow(const Copy& c, Instance& parent, Instance* source, const Event* e,
+                          ParamValues& target, std::string& error) {
+  const Value* from = nullptr;
+  std::optional<Value> owned;
+  if (c.source == CopySource::DataField) {
+    if (datafields_ != nullptr) owned = datafields_->read(program_->name(c.from));
+    if (owned) {
+      from = &*owned;
+    } else if (error.empty()) {
+      error = "datafield '" + program_->name(c.from) + "' is not available";
+    }
+  } else {
+    from = sourceValue(c, parent, source, e);
+  }
+  if (from == nullptr || !from->isSet()) return;
+  if (c.convert) {
+    std::optional<Value> converted = convertValue(*c.convert, *from);
+    if (!converted) {
+      if (error.empty()) {
+        error = "cannot convert " + from->type().docName() + " with '" +
+                std::string(model::knownConversions()[static_cast<std::size_t>(*c.convert)].name) +
+                "'";
+      }
+      return;
+    }
+    target.values[c.to] = std::move(*converted);
+    return;
+  }
+  target.values[c.to] = *from;
 }
 
 }  // namespace scc::runtime

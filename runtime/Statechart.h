@@ -45,7 +45,7 @@ struct RunResult {
 
 // Optional services a run may have: observers for DataField mappings and conditions.
 class DatafieldSource {
-public:
+ public:
   virtual ~DatafieldSource() = default;
   // The current value of "Observer.channel.datafield", or nullopt.
   [[nodiscard]] virtual std::optional<Value> read(std::string_view datafield) const = 0;
@@ -55,11 +55,12 @@ public:
 // parameters (for `$name` arguments); also states without a user class install conditions.
 struct ConditionOwner {
   std::string statePath;
-  std::function<std::optional<Value>(std::string_view name)> parameter;  // nullopt: no such parameter
+  std::function<std::optional<Value>(std::string_view name)>
+      parameter;  // nullopt: no such parameter
 };
 
 class ConditionService {
-public:
+ public:
   virtual ~ConditionService() = default;
   // Installs the condition for a state's visit; `fire` posts the event. Returns a handle.
   virtual std::uint64_t install(const ConditionSpec& spec, const ConditionOwner& owner,
@@ -68,8 +69,9 @@ public:
 };
 
 class Statechart {
-public:
-  explicit Statechart(std::shared_ptr<const Program> program, const ComponentDirectory* components = nullptr);
+ public:
+  explicit Statechart(std::shared_ptr<const Program> program,
+                      const ComponentDirectory* components = nullptr);
   ~Statechart();
   Statechart(const Statechart&) = delete;
   Statechart& operator=(const Statechart&) = delete;
@@ -103,7 +105,8 @@ public:
   // event is known; an event that arrives after that substate was left is dropped.
   bool postToActiveSubstate(std::string_view event, EventParameters params);
   // Installs a condition from user code (installConditionFor<E>); throws if it cannot.
-  void installCondition(Instance& i, std::uint64_t generation, EventId event, const std::string& expression);
+  void installCondition(Instance& i, std::uint64_t generation, EventId event,
+                        const std::string& expression);
 
   [[nodiscard]] const Program& program() const { return *program_; }
   [[nodiscard]] Instance& root() { return *root_; }
@@ -117,7 +120,7 @@ public:
   [[nodiscard]] std::uint64_t eventsProcessed() const;
   [[nodiscard]] std::uint64_t eventsDropped() const;
 
-private:
+ private:
   friend class UserState;
   Level& levelOf(const Instance& source);
   void drainPending();
@@ -128,22 +131,34 @@ private:
   void processTop(Event& e);
   void takeTransition(Instance& parent, Instance& source, const TransitionSpec& t, const Event& e);
   void unhandledFailure(Instance& parent, Instance& source, const Event& e);
-  void enter(Instance& i, const std::string& copyError = {});
+  // `error`: why mapping its inputs failed (it is entered, then fails); enter() adds its own.
+  void enter(Instance& i, std::string& error);
   void enterChildren(Instance& i);
   void leave(Instance& i, bool broken);
   void resetParameters(Instance& i);
+  void removeConditions(Instance& i);
+  // Entering: defaults for unset inputs, then the required ones and the types are checked.
+  void checkInputs(Instance& i, std::string& error) const;
+  static void applyDefaults(const ParamTable& table, ParamValues& values);
   void fail(Instance& i, std::uint64_t generation, std::string reason);
   bool copy(const std::vector<Copy>& copies, Instance& parent, Instance* source, const Event* e,
             ParamValues& target, std::string& error);
+  [[nodiscard]] const Value* sourceValue(const Copy& c, Instance& parent, Instance* source,
+                                         const Event* e) const;
+  void copySlow(const Copy& c, Instance& parent, Instance* source, const Event* e,
+                ParamValues& target, std::string& error);
   void startRun(Instance& i, std::uint64_t generation);
   void enterRemote(Instance& i, std::uint64_t generation);
-  void visitRemote(Instance& i, std::uint64_t generation, RemoteStates& via, const std::string& group,
-                   const std::string& state, const RemoteStates::Parameters& inputs);
+  void visitRemote(Instance& i, std::uint64_t generation, RemoteStates& via,
+                   const std::string& group, const std::string& state,
+                   const RemoteStates::Parameters& inputs);
   void enterDynamic(Instance& i, std::uint64_t generation);
-  [[nodiscard]] std::string dynamicMismatch(const Instance& i, const StateSpec& target, const std::string& name) const;
+  [[nodiscard]] std::string dynamicMismatch(const Instance& i, const StateSpec& target,
+                                            const std::string& name) const;
   RemoteStates& localVisits();
   void remoteFinished(Instance& i, std::uint64_t generation, const std::string& event,
-                      std::vector<std::pair<std::string, Value>> outputs, const std::string& reason);
+                      std::vector<std::pair<std::string, Value>> outputs,
+                      const std::string& reason);
   // Installs a condition for a visit of `i`; returns why it could not be installed ("" if it was).
   std::string addCondition(Instance& i, std::uint64_t generation, const ConditionSpec& spec);
   void drop(Level& level, const Event& e, const char* why);
@@ -160,20 +175,6 @@ private:
   RemoteStates* remote_ = nullptr;
   StateLibrary* library_ = nullptr;
   std::function<void(const RunResult&)> onFinished_;
-
-  // Threads inside an outermost post(); the destructor waits for them (see ~Statechart).
-  std::atomic<int> posting_{0};
-  struct PostingGuard {
-    explicit PostingGuard(std::atomic<int>* c) : count(c) {
-      if (count != nullptr) count->fetch_add(1, std::memory_order_acq_rel);
-    }
-    ~PostingGuard() {
-      if (count != nullptr) count->fetch_sub(1, std::memory_order_acq_rel);
-    }
-    PostingGuard(const PostingGuard&) = delete;
-    PostingGuard& operator=(const PostingGuard&) = delete;
-    std::atomic<int>* count;
-  };
 
   mutable std::mutex resultMutex_;
   std::condition_variable resultChanged_;

@@ -1,8 +1,26 @@
 #include "runtime/TimerService.h"
 
+#include "runtime/StatechartClock.h"
+
 namespace scc::runtime {
 
-TimerService::TimerService() : thread_([this] { loop(); }) {}
+namespace {
+
+// Deadlines are kept on the statechart clock (StatechartClock.h), in the time_point type of the
+// header; for wall time that is steady_clock itself.
+TimerService::Clock::time_point now() {
+  return TimerService::Clock::time_point(
+      std::chrono::duration_cast<TimerService::Clock::duration>(statechartNow()));
+}
+
+// Another clock (simulated time) cannot wake a condition variable: poll it this often.
+constexpr auto kForeignClockPoll = std::chrono::milliseconds(1);
+
+}  // namespace
+
+// The thread starts with the first timer: most charts (every remote visit an offerer runs)
+// never schedule one, and a thread start and join per chart is most of a short visit's cost.
+TimerService::TimerService() = default;
 
 TimerService::~TimerService() { shutdown(); }
 
@@ -12,6 +30,7 @@ void TimerService::shutdown() {
     stopping_ = true;
   }
   changed_.notify_all();
+  // No thread can start from here on (schedule() checks stopping_ under the lock).
   if (thread_.joinable() && thread_.get_id() != std::this_thread::get_id()) thread_.join();
 }
 
@@ -19,7 +38,8 @@ void TimerService::schedule(Clock::duration delay, std::function<void()> callbac
   {
     std::lock_guard lock(mutex_);
     if (stopping_) return;
-    timers_.push(Timer{Clock::now() + delay, sequence_++, std::move(callback)});
+    timers_.push(Timer{now() + delay, sequence_++, std::move(callback)});
+    if (!thread_.joinable()) thread_ = std::thread([this] { loop(); });
   }
   changed_.notify_all();
 }
@@ -37,8 +57,11 @@ void TimerService::loop() {
       continue;
     }
     auto deadline = timers_.top().deadline;
-    if (Clock::now() < deadline) {
-      changed_.wait_until(lock, deadline);
+    if (now() < deadline) {
+      if (statechartClockIsWall())
+        changed_.wait_until(lock, deadline);
+      else
+        changed_.wait_for(lock, kForeignClockPoll);
       continue;
     }
     std::function<void()> callback = timers_.top().callback;

@@ -3,6 +3,7 @@
 // TypeKind, so a value knows its type without a separate tag.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -81,15 +82,39 @@ struct ValueMap {
 };
 
 class Value {
-public:
-  using Storage = std::variant<std::monostate, bool, std::int32_t, float, double, std::string, Vector3,
-                               Quaternion, Pose, FramedPosition, FramedDirection, FramedOrientation,
-                               FramedPose, Matrix, ChannelRef, DatafieldRef, ValueList, ValueMap>;
+ public:
+  using Storage =
+      std::variant<std::monostate, bool, std::int32_t, float, double, std::string, Vector3,
+                   Quaternion, Pose, FramedPosition, FramedDirection, FramedOrientation, FramedPose,
+                   Matrix, ChannelRef, DatafieldRef, ValueList, ValueMap>;
 
   Value() = default;
   template <typename T>
     requires std::is_constructible_v<Storage, T&&> && (!std::is_same_v<std::decay_t<T>, Value>)
   Value(T&& v) : data_(std::forward<T>(v)) {}  // NOLINT(google-explicit-constructor)
+  Value(const Value&) = default;
+  Value(Value&&) noexcept = default;
+  Value& operator=(Value&&) noexcept = default;
+  ~Value() = default;
+
+  // The runtime copies parameters on every transition: values of the plain kinds (numbers,
+  // vectors, poses) own nothing, so they are copied without std::variant's visitation.
+  Value& operator=(const Value& other) {
+    if (this != &other && isPlain(kind()) && isPlain(other.kind())) {
+      copyPlain(other);
+    } else {
+      assignOther(other);
+    }
+    return *this;
+  }
+  // Unsets the value (cheaply for the plain kinds).
+  void reset() {
+    if (isPlain(kind())) {
+      std::construct_at(&data_, std::in_place_index<0>);  // nothing to destroy: reuse the storage
+    } else {
+      data_.emplace<std::monostate>();
+    }
+  }
 
   [[nodiscard]] bool isSet() const { return data_.index() != 0; }
   [[nodiscard]] TypeKind kind() const { return static_cast<TypeKind>(data_.index()); }
@@ -114,10 +139,56 @@ public:
 
   friend bool operator==(const Value& a, const Value& b) { return a.data_ == b.data_; }
 
-private:
+ private:
+  // Kinds whose alternative is trivially destructible and copyable.
+  static constexpr bool isPlain(TypeKind k) {
+    return k <= TypeKind::Double || (k >= TypeKind::Vector3 && k <= TypeKind::Pose);
+  }
+  template <std::size_t I>
+  void constructFrom(const Value& other) {
+    std::construct_at(&data_, std::in_place_index<I>, *std::get_if<I>(&other.data_));
+  }
+  // Out of line, so that operator= stays small enough to inline where it is hot.
+  [[gnu::noinline]] void assignOther(const Value& other) { data_ = other.data_; }
+  // Both are plain: the old alternative needs no destructor, so construct over it.
+  [[gnu::always_inline]] void copyPlain(const Value& other) {
+    switch (other.data_.index()) {
+      case 0:
+        std::construct_at(&data_, std::in_place_index<0>);
+        break;
+      case 1:
+        constructFrom<1>(other);
+        break;
+      case 2:
+        constructFrom<2>(other);
+        break;
+      case 3:
+        constructFrom<3>(other);
+        break;
+      case 4:
+        constructFrom<4>(other);
+        break;
+      case 6:
+        constructFrom<6>(other);
+        break;
+      case 7:
+        constructFrom<7>(other);
+        break;
+      case 8:
+        constructFrom<8>(other);
+        break;
+      default:
+        data_ = other.data_;
+        break;
+    }
+  }
+
   Storage data_;
 };
 
+static_assert(std::is_trivially_destructible_v<Pose> &&
+                  std::is_trivially_copy_constructible_v<Pose>,
+              "the plain kinds are copied over each other without destructors");
 static_assert(std::variant_size_v<Value::Storage> == static_cast<std::size_t>(TypeKind::Map) + 1,
               "Value alternatives must follow TypeKind");
 
