@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generate a synthetic ArmarX statechart package for benchmarks.
 
-    gen_package.py --states N --groups G --seed S OUTDIR
+    gen_package.py --states N --groups G --seed S [--user-code] OUTDIR
 
 writes OUTDIR/<Pkg>/source/<Pkg>/statecharts/<Group>/<Group>.scgxml, one <State>.xml per state and
 OUTDIR/<Pkg>/data/<Pkg>/StatechartProfiles-<Pkg>.xml, in the ArmarX editor's style (tabs, the element
@@ -672,6 +672,17 @@ def profiles_xml(package: str) -> str:
     return "\n".join(out) + "\n\n"
 
 
+def user_code(group: str, state: str) -> tuple[str, str]:
+    """<State>.h and <State>.cpp as a user writes them against the generated base (--user-code)."""
+    h = (f'#pragma once\n\n#include "{state}.generated.h"\n\nnamespace {group} {{\n\n'
+         f'// Uses the group name {group} in a comment and a string, as user code does.\n'
+         f'class {state} : public {state}GeneratedBase<{state}> {{\n public:\n'
+         f'  void onEnter() override;\n}};\n\n}}  // namespace {group}\n')
+    cpp = (f'#include "{state}.h"\n\nnamespace {group} {{\n\n'
+           f'void {state}::onEnter() {{ (void)"{group} state {state}"; }}\n\n}}  // namespace {group}\n')
+    return h, cpp
+
+
 def write_file(path: str, text: str):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w", encoding="utf-8", newline="\n") as f:
@@ -700,6 +711,7 @@ def main(argv=None) -> int:
     ap.add_argument("--public-ratio", type=float, default=0.25, help="share of non-top states that are public")
     ap.add_argument("--max-inputs", type=int, default=12, help="inputs a composite state collects before "
                                                                "it gives them defaults")
+    ap.add_argument("--user-code", action="store_true", help="also write <State>.h/.cpp user code per state")
     ap.add_argument("--quiet", action="store_true", help="print no summary")
     ap.add_argument("outdir")
     a = ap.parse_args(argv)
@@ -716,7 +728,11 @@ def main(argv=None) -> int:
         write_file(os.path.join(d, g.name + ".scgxml"), group_xml(g))
         for s in g.states:
             write_file(os.path.join(d, s.name + ".xml"), state_xml(s))
-        n_files += 1 + len(g.states)
+            if a.user_code:
+                h, cpp = user_code(g.name, s.name)
+                write_file(os.path.join(d, s.name + ".h"), h)
+                write_file(os.path.join(d, s.name + ".cpp"), cpp)
+        n_files += 1 + len(g.states) * (3 if a.user_code else 1)
     if not a.quiet:
         states = [s for g in gen.groups for s in g.states]
         subs = [c for s in states for c in s.substates]

@@ -11,6 +11,7 @@
 #include "scc/clone/CloneWriter.h"
 #include "scc/clone/GroupCloner.h"
 #include "scc/clone/PlanText.h"
+#include "scc/clone/ProfilesFile.h"
 #include "scc/support/Paths.h"
 
 namespace scc::cli {
@@ -92,10 +93,18 @@ int runClone(const CloneOptions& options) {
       clone::cloneGroups(session.workspace, plan, destination, uuids, session.diags);
   fillCodeAndCopies(session, plan, clones);
   bool writable = clone::checkOutputs(clones, session.sources, session.diags);
+  // --into: the profiles the clones name must be defined in the package they go to.
+  std::optional<clone::ProfilesUpdate> profiles;
+  if (destination.intoPackage && !clones.empty()) {
+    profiles = clone::planProfiles(session.workspace, clones, *destination.intoPackage,
+                                   defaultPackagePath(), session.sources, session.diags);
+  }
   std::cout << clone::planText(plan, clones, options.dryRun);
+  if (profiles) std::cout << clone::profilesPlanText(*profiles);
   if (options.dryRun || !writable || session.diags.hasErrors()) return session.finish();
 
   std::size_t written = clone::writeOutputs(clones, session.sources, session.diags);
+  if (profiles && clone::writeProfilesFile(*profiles, session.sources, session.diags)) ++written;
   int status = session.finish();
   std::cout << "scc clone: " << written << " files written" << std::endl;
   return status;

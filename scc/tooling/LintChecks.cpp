@@ -90,6 +90,29 @@ bool hasSmallConstantBound(const clang::ForStmt& loop, const clang::ASTContext& 
   return false;
 }
 
+bool isLoop(const clang::Stmt& s) {
+  return llvm::isa<clang::ForStmt, clang::WhileStmt, clang::DoStmt, clang::CXXForRangeStmt>(s);
+}
+
+bool containsLoop(const clang::Stmt* s) {
+  if (s == nullptr) return false;
+  for (const clang::Stmt* child : s->children()) {
+    if (child != nullptr && (isLoop(*child) || containsLoop(child))) return true;
+  }
+  return false;
+}
+
+// A loop that ends after a few steps whatever it does: a counted loop with a small constant
+// bound, or one pass over a container without a loop inside (the joints of a command, the
+// entries of a parameter: as long as the data the state already holds, never a wait).
+bool isShortLoop(const clang::Stmt& loop, const clang::ASTContext& context) {
+  if (const auto* f = llvm::dyn_cast<clang::ForStmt>(&loop))
+    return hasSmallConstantBound(*f, context);
+  if (const auto* r = llvm::dyn_cast<clang::CXXForRangeStmt>(&loop))
+    return !containsLoop(r->getBody());
+  return false;
+}
+
 class Checks : public MatchFinder::MatchCallback {
  public:
   explicit Checks(Reporter& reporter) : reporter_(reporter) {}
@@ -164,9 +187,7 @@ class Checks : public MatchFinder::MatchCallback {
   void run(const MatchFinder::MatchResult& r) override {
     const clang::SourceManager& sm = *r.SourceManager;
     if (const auto* s = r.Nodes.getNodeAs<clang::Stmt>("costlyLoop")) {
-      if (const auto* f = llvm::dyn_cast<clang::ForStmt>(s);
-          f != nullptr && hasSmallConstantBound(*f, *r.Context))
-        return;
+      if (isShortLoop(*s, *r.Context)) return;
       reporter_.report(Rule::LintCostlyLoop, sm, s->getBeginLoc(),
                        "loop in " + phaseOf(r) +
                            " without a small constant bound; coordination phases must return at "
@@ -190,6 +211,7 @@ class Checks : public MatchFinder::MatchCallback {
               " waits for a motion to finish; send the command and react to the unit's event "
               "or a condition instead");
     } else if (const auto* u = r.Nodes.getNodeAs<clang::Stmt>("unstoppable")) {
+      if (isShortLoop(*u, *r.Context)) return;
       reporter_.report(Rule::LintRunUnstoppable, sm, u->getBeginLoc(),
                        "loop in run() never checks isRunningTaskStopped(): the state cannot be "
                        "left while it runs");

@@ -8,4 +8,8 @@ foreach(t IN LISTS cli_tests)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-cli-test.sh $<TARGET_FILE:scc> ${SCC_SAMPLES_DIR}
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${t} ${CMAKE_BINARY_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
+  if(name MATCHES "^lint\\.")
+    # Clang parses each user file with scc's headers: minutes on a loaded 2-core machine.
+    set_tests_properties(cli.${name} PROPERTIES TIMEOUT 900)
+  endif()
 endforeach()

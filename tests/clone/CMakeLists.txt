@@ -6,3 +6,11 @@ if(SCC_WITH_TOOLING)
                    $<TARGET_FILE:scc_runtime> ${PROJECT_SOURCE_DIR})
   set_tests_properties(clone.user-code-builds-and-runs PROPERTIES LABELS "clone;gen" TIMEOUT 900)
 endif()
+
+# Unit tests of the name rules behind scc clone: Configuration keys (scc_clone) and the rename
+# rules of the C++ rewriting (RenameRules.cpp needs no Clang, so it is compiled in directly).
+add_executable(scc_clone_unit_tests unit/ConfigurationKeysTest.cpp unit/RenameRulesTest.cpp
+                                    ${PROJECT_SOURCE_DIR}/scc/tooling/RenameRules.cpp)
+target_link_libraries(scc_clone_unit_tests PRIVATE scc_clone scc_support GTest::gtest_main)
+scc_warnings(scc_clone_unit_tests)
+gtest_discover_tests(scc_clone_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "clone;unit")
