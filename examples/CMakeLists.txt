@@ -9,7 +9,7 @@ scc_warnings(StatisticsGroupPlugin)
 
 # The robot skill library (examples/RobotSkills): skills on the simulated robots of
 # examples/robots (scc run --scene), and the pick-and-place chart that uses them.
-foreach(group MotionControlGroup HandGroup PlatformGroup PickAndPlaceGroup)
+foreach(group MotionControlGroup HandGroup PlatformGroup PickAndPlaceGroup TCPControlGroup)
   scc_add_statechart_group(${group}Plugin
     GROUP RobotSkills/source/RobotSkills/statecharts/${group}/${group}.scgxml
     OUTPUT_DIRECTORY ${SCC_EXAMPLE_PLUGIN_DIR})

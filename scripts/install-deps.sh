@@ -17,7 +17,7 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev libboost-dev python3 hyperfine
   # distribution
-  libzeroc-ice-dev zeroc-ice-compilers zeroc-icegrid iproute2
+  libzeroc-ice-dev zeroc-ice-compilers zeroc-icegrid zeroc-ice-utils iproute2
   # statechart pictures (scc dot)
   graphviz
 )

@@ -20,7 +20,8 @@ Ice::InitializationData defaults(const std::string& locator) {
 }
 }  // namespace
 
-std::shared_ptr<Ice::Communicator> makeCommunicator(int& argc, char** argv, const std::string& locator) {
+std::shared_ptr<Ice::Communicator> makeCommunicator(int& argc, char** argv,
+                                                    const std::string& locator) {
   Ice::InitializationData init = defaults(locator);
   init.properties = Ice::createProperties(argc, argv, init.properties);
   return Ice::initialize(argc, argv, init);
@@ -30,7 +31,19 @@ std::shared_ptr<Ice::Communicator> makeCommunicator(const std::string& locator) 
   return Ice::initialize(defaults(locator));
 }
 
-std::string offererName(const std::string& group) { return group + "RemoteStateOfferer"; }
-std::string offererProxy(const std::string& group) { return offererName(group) + "@" + offererName(group); }
+std::shared_ptr<Ice::Communicator> makeCommunicator(const std::string& configFile,
+                                                    const std::string& locator) {
+  Ice::InitializationData init = defaults({});
+  if (!configFile.empty()) init.properties->load(configFile);
+  if (!locator.empty()) init.properties->setProperty("Ice.Default.Locator", locator);
+  return Ice::initialize(init);
+}
+
+std::string offererName(const std::string& group) {
+  return group + "RemoteStateOfferer";
+}
+std::string offererProxy(const std::string& group) {
+  return offererName(group) + "@" + offererName(group);
+}
 
 }  // namespace scc::wire

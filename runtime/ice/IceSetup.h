@@ -12,8 +12,14 @@ namespace scc::wire {
 
 // Initializes a communicator from argv (removing the --Ice.* arguments it takes) on top of
 // scc's defaults; `locator` (a proxy string) becomes Ice.Default.Locator unless argv sets one.
-std::shared_ptr<Ice::Communicator> makeCommunicator(int& argc, char** argv, const std::string& locator = {});
+std::shared_ptr<Ice::Communicator> makeCommunicator(int& argc, char** argv,
+                                                    const std::string& locator = {});
 std::shared_ptr<Ice::Communicator> makeCommunicator(const std::string& locator = {});
+// The same, with the properties of an Ice configuration file (`configFile`, unless empty) on
+// top of scc's defaults; `locator`, unless empty, overrides its Ice.Default.Locator. Throws
+// Ice::FileException if the file cannot be read.
+std::shared_ptr<Ice::Communicator> makeCommunicator(const std::string& configFile,
+                                                    const std::string& locator);
 
 // The proxy of a group's offerer: "<Group>RemoteStateOfferer@<Group>RemoteStateOfferer", an
 // indirect proxy that the locator (the launcher's, or IceGrid's) resolves.

@@ -1,8 +1,10 @@
 find_package(CLI11 CONFIG REQUIRED)
 
 add_library(scc_cli_commands STATIC Session.cpp ValidateCommand.cpp FormatCommand.cpp RunCommand.cpp
-                                    GenerateCommand.cpp GroupPlugins.cpp DistributedRun.cpp)
+                                    GenerateCommand.cpp GroupPlugins.cpp DistributedRun.cpp DeployCommand.cpp
+                                    DeployDescriptor.cpp)
 target_link_libraries(scc_cli_commands PUBLIC scc_check scc_gen scc_runtime scc_runtime_ice)
+target_link_libraries(scc_cli_commands PRIVATE LibXml2::LibXml2)  # scc deploy writes its XML with it
 target_compile_definitions(scc_cli_commands PRIVATE SCC_VERSION="${PROJECT_VERSION}")
 scc_warnings(scc_cli_commands)
 # scc clone and scc lint; the Clang library they use is loaded at run time (ToolingLoader.cpp).
@@ -21,8 +23,8 @@ else()
 endif()
 # scc run's simulated robot (--scene, --robot): the real one with sim_ode/, else a stub that says so.
 if(SCC_WITH_SIM)
-  target_sources(scc_cli_commands PRIVATE SimRun.cpp)
-  target_link_libraries(scc_cli_commands PUBLIC scc_sim_units)
+  target_sources(scc_cli_commands PRIVATE SimRun.cpp SimRecord.cpp SimScenario.cpp)
+  target_link_libraries(scc_cli_commands PUBLIC scc_sim_units PRIVATE LibXml2::LibXml2)
 else()
   target_sources(scc_cli_commands PRIVATE SimRunDisabled.cpp)
 endif()

@@ -50,11 +50,36 @@ struct RunOptions {
   // A simulated robot (scc/cli/SimRun.h): --scene FILE.scene.json or --robot FILE.urdf.
   std::optional<std::string> scene;
   std::optional<std::string> robot;
-  std::optional<std::string> simSpeed;  // N or "max"
+  std::optional<std::string> simSpeed;   // N or "max"
+  std::optional<std::string> simRecord;  // --sim-record FILE.csv (scc/cli/SimRecord.h)
+  std::optional<std::string> scenario;   // --scenario FILE.scx (scc/cli/SimScenario.h)
+  // Deployed offerers (scc deploy): found through this locator (IceGrid's registry) or the
+  // Ice.Default.Locator of an Ice properties file, instead of started by scc run.
+  std::optional<std::string> locator;    // --locator PROXY
+  std::optional<std::string> iceConfig;  // --ice-config FILE
   std::string groupFile;
   std::string state;
 };
 int runRun(const RunOptions& options);
+
+// scc deploy (DeployCommand.cpp): an IceGrid application descriptor for a run's offerers.
+struct DeployOptions {
+  PackagePathOptions paths;
+  DiagnosticOptions diagnostics;
+  std::optional<std::string> profile;
+  std::vector<std::string> hosts;          // --host NODE=ADDRESS, in order
+  std::vector<std::string> places;         // --place GROUP=NODE
+  std::optional<std::string> defaultNode;  // --default-node NODE (default: the first host's)
+  std::optional<std::string> output;       // -o FILE (default: standard output)
+  bool force = false;                      // replace an existing FILE
+  std::optional<std::string> application;  // default: the group's name
+  std::optional<std::string> offerer;      // scc-offerer's path on the nodes
+  bool includeTop = false;                 // also a server for GROUPFILE's own group
+  std::vector<std::string> plugins;        // --plugin FILE, passed on
+  std::vector<std::string> pluginPaths;    // --plugin-path DIR, passed on
+  std::string groupFile;
+};
+int runDeploy(const DeployOptions& options);
 
 struct GenerateOptions {
   PackagePathOptions paths;

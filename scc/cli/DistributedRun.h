@@ -15,7 +15,8 @@ namespace scc::cli {
 class DistributedRun {
 public:
   // Starts the offerers of `remoteGroups` and waits until each answers; null with `error` if
-  // one cannot be started (those already started are stopped).
+  // one cannot be started (those already started are stopped). With --locator/--ice-config
+  // the offerers are deployed ones (scc deploy): only waits until each answers there.
   static std::unique_ptr<DistributedRun> start(const RunOptions& options, const std::vector<std::string>& packageRoots,
                                                const std::vector<std::string>& remoteGroups, std::string& error);
   virtual ~DistributedRun() = default;

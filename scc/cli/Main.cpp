@@ -115,8 +115,82 @@ int main(int argc, char** argv) {
       ->add_option("--sim-speed", run.simSpeed,
                    "Simulated time per wall time: N (default 1) or max")
       ->type_name("N|max");
+  cmdRun
+      ->add_option("--sim-record", run.simRecord,
+                   "Write the robot's joint angles every 10 ms of simulated time to FILE (CSV)")
+      ->type_name("FILE.csv");
+  cmdRun
+      ->add_option("--scenario", run.scenario,
+                   "Offer only the simulated components this ArmarX scenario lists (its "
+                   "applications); its KinematicUnitSimulation config may name the robot")
+      ->type_name("FILE.scx");
+  cmdRun
+      ->add_option("--locator", run.locator,
+                   "Use the offerers deployed with scc deploy, found through this IceGrid locator "
+                   "(\"IceGrid/Locator:tcp -h HOST -p 4061\"), instead of starting them")
+      ->type_name("PROXY");
+  cmdRun
+      ->add_option("--ice-config", run.iceConfig,
+                   "Ice properties for the deployed offerers (Ice.Default.Locator, ...)")
+      ->type_name("FILE");
   cmdRun->add_option("GROUPFILE", run.groupFile, "The group file (*.scgxml)")->required();
   cmdRun->add_option("STATE", run.state, "The state to run")->required();
+
+  DeployOptions deploy;
+  CLI::App* cmdDeploy = app.add_subcommand(
+      "deploy",
+      "Write an IceGrid application descriptor: one scc-offerer server per group a statechart "
+      "uses, on the hosts named");
+  cmdDeploy->footer(
+      "Example: scc deploy --host a=10.0.0.1 --host b=10.0.0.2 --place ArmGroup=b -o app.xml "
+      "Main.scgxml\nthen: icegridadmin -e 'application add app.xml'; scc run --locator "
+      "'IceGrid/Locator:tcp -h 10.0.0.1 -p 4061' Main.scgxml STATE. See scc-deploy(1).");
+  addPackagePath(*cmdDeploy, deploy.paths);
+  addDiagnostics(*cmdDeploy, deploy.diagnostics, true);
+  cmdDeploy
+      ->add_option("--profile", deploy.profile, "Profile the offerers run with (default: Root)")
+      ->type_name("PROFILE");
+  cmdDeploy
+      ->add_option("--host", deploy.hosts,
+                   "An IceGrid node and the address its offerers listen on; repeatable")
+      ->type_name("NODE=ADDRESS")
+      ->allow_extra_args(false)
+      ->required();
+  cmdDeploy->add_option("--place", deploy.places, "Run the offerer of GROUP on NODE; repeatable")
+      ->type_name("GROUP=NODE")
+      ->allow_extra_args(false);
+  cmdDeploy
+      ->add_option("--default-node", deploy.defaultNode,
+                   "Node of the groups not --placed (default: the first --host)")
+      ->type_name("NODE");
+  cmdDeploy
+      ->add_option("-o,--output", deploy.output,
+                   "Write the descriptor here (default: standard output); an existing file only "
+                   "with --force")
+      ->type_name("FILE");
+  cmdDeploy->add_flag("--force", deploy.force, "Replace an existing output file");
+  cmdDeploy
+      ->add_option("--application", deploy.application,
+                   "IceGrid application name (default: the group's name)")
+      ->type_name("NAME");
+  cmdDeploy
+      ->add_option("--offerer", deploy.offerer,
+                   "Path of scc-offerer on the nodes (default: the one next to this scc)")
+      ->type_name("PATH");
+  cmdDeploy->add_flag("--include-top", deploy.includeTop,
+                      "Also deploy the offerer of GROUPFILE's own group (scc run runs it itself)");
+  cmdDeploy->add_option("--plugin", deploy.plugins, "Group plugin every offerer loads; repeatable")
+      ->type_name("FILE")
+      ->allow_extra_args(false);
+  cmdDeploy
+      ->add_option("--plugin-path", deploy.pluginPaths,
+                   "Folder the offerers search for group plugins; repeatable")
+      ->type_name("DIR")
+      ->allow_extra_args(false);
+  cmdDeploy
+      ->add_option("GROUPFILE", deploy.groupFile,
+                   "The group file (*.scgxml) of the statechart's top state")
+      ->required();
 
   GenerateOptions generate;
   CLI::App* cmdGenerate = app.add_subcommand(
@@ -225,6 +299,7 @@ int main(int argc, char** argv) {
     if (cmdValidate->parsed()) return runValidate(validate);
     if (cmdFormat->parsed()) return runFormat(format);
     if (cmdRun->parsed()) return runRun(run);
+    if (cmdDeploy->parsed()) return runDeploy(deploy);
     if (cmdGenerate->parsed()) return runGenerate(generate);
     if (cmdClone->parsed()) return runClone(clone);
     if (cmdLint->parsed()) return runLint(lint);

@@ -4,11 +4,14 @@
 // `scc run` starts one per group, IceGrid starts them when deployed (scc deploy).
 #include <pthread.h>
 #include <signal.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <charconv>
 #include <iostream>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "runtime/ProgramBuilder.h"
@@ -194,11 +197,21 @@ int serve(int argc, char** argv, const sigset_t& signals) {
               << std::endl;
   }
 
+  // IceGrid stops a server through its Process facet (communicator shutdown) when it has one:
+  // that ends the offerer as SIGTERM does.
+  std::atomic<bool> ending{false};
+  std::thread shutdownWatcher([&communicator, &ending] {
+    communicator->waitForShutdown();
+    if (!ending) kill(getpid(), SIGTERM);
+  });
   int sig = 0;
   sigwait(&signals, &sig);
+  ending = true;
   adapter->deactivate();  // unregisters, and takes no more entries
   runner.breakAll();      // the visits' onBreak runs here
   adapter->waitForDeactivate();
+  communicator->shutdown();
+  shutdownWatcher.join();
   return cli::kExitOk;
 }
 

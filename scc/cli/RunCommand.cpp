@@ -129,6 +129,9 @@ int runRun(const RunOptions& options) {
   sigaddset(&signals, SIGUSR1);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
+  if (options.singleProcess && (options.locator || options.iceConfig))
+    return usageError(
+        "--single-process runs no offerers; it does not go with --locator or --ice-config");
   Session session(options.diagnostics);
   std::error_code ec;
   if (!fs::is_regular_file(options.groupFile, ec))
@@ -183,8 +186,12 @@ int runRun(const RunOptions& options) {
     distributed = DistributedRun::start(
         options, {resolve::packageRootOf(options.groupFile).string()}, others, error);
     if (!distributed) {
-      std::cerr << "scc run: cannot start the offerers (use --single-process to run without them): "
-                << error << '\n';
+      if (options.locator || options.iceConfig)
+        std::cerr << "scc run: cannot reach the deployed offerers: " << error << '\n';
+      else
+        std::cerr
+            << "scc run: cannot start the offerers (use --single-process to run without them): "
+            << error << '\n';
       return kExitInternal;
     }
   }

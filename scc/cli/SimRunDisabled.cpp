@@ -4,10 +4,11 @@
 namespace scc::cli {
 
 std::unique_ptr<SimRun> SimRun::start(const RunOptions& options, std::string& error) {
-  if (options.scene || options.robot || options.simSpeed)
+  if (options.scene || options.robot || options.simSpeed || options.simRecord ||
+      options.scenario)
     error =
-        "this scc was built without the simulation (SCC_WITH_SIM=OFF): --scene, --robot and "
-        "--sim-speed are not available";
+        "this scc was built without the simulation (SCC_WITH_SIM=OFF): --scene, --robot, "
+        "--sim-speed, --sim-record and --scenario are not available";
   return nullptr;
 }
 

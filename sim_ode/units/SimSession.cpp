@@ -50,8 +50,11 @@ Expected<std::unique_ptr<SimSession>> SimSession::open(const Scene& scene, doubl
   s->robotState_ = std::make_shared<SimRobotStateComponent>(w);
   s->objectObserver_ = std::make_shared<SimObjectMemoryObserver>(w);
   s->simulator_ = std::make_shared<SimSimulator>(w);
+  s->tcpUnit_ = std::make_shared<SimTCPControlUnit>(w, s->kinematicUnit_);
+  s->forceTorqueObserver_ = std::make_shared<SimForceTorqueObserver>(w);
   s->conditions_->addObserver(s->kinematicObserver_->observer());
   s->conditions_->addObserver(s->objectObserver_->observer());
+  s->conditions_->addObserver(s->forceTorqueObserver_->observer());
   return s;
 }
 
@@ -61,6 +64,8 @@ SimSession::~SimSession() {
   // Observers unregister their step callbacks before the world goes.
   kinematicObserver_.reset();
   objectObserver_.reset();
+  forceTorqueObserver_.reset();
+  tcpUnit_.reset();
 }
 
 // The pointer is converted to the interface first: getComponent casts the void pointer back to
@@ -78,6 +83,8 @@ std::shared_ptr<void> SimSession::find(std::string_view, std::type_index type) c
   if (type == typeid(RobotStateComponent)) return as<RobotStateComponent>(robotState_);
   if (type == typeid(ObjectMemoryObserver)) return as<ObjectMemoryObserver>(objectObserver_);
   if (type == typeid(Simulator)) return as<Simulator>(simulator_);
+  if (type == typeid(TCPControlUnit)) return as<TCPControlUnit>(tcpUnit_);
+  if (type == typeid(ForceTorqueObserver)) return as<ForceTorqueObserver>(forceTorqueObserver_);
   if (type == typeid(PlatformUnit) && world_->robot()->platform().type == Platform::Type::Holonomic)
     return as<PlatformUnit>(platformUnit_);
   return nullptr;

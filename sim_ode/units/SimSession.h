@@ -14,6 +14,7 @@
 #include "sim_ode/Simulation.h"
 #include "sim_ode/World.h"
 #include "sim_ode/units/Scene.h"
+#include "sim_ode/units/SimForceTorqueObserver.h"
 #include "sim_ode/units/SimHandUnit.h"
 #include "sim_ode/units/SimKinematicUnit.h"
 #include "sim_ode/units/SimKinematicUnitObserver.h"
@@ -21,6 +22,7 @@
 #include "sim_ode/units/SimPlatformUnit.h"
 #include "sim_ode/units/SimRobotStateComponent.h"
 #include "sim_ode/units/SimSimulator.h"
+#include "sim_ode/units/SimTCPControlUnit.h"
 
 namespace scc::sim {
 
@@ -68,6 +70,8 @@ class SimSession : public runtime::ComponentDirectory {
   std::shared_ptr<SimRobotStateComponent> robotState_;
   std::shared_ptr<SimObjectMemoryObserver> objectObserver_;
   std::shared_ptr<SimSimulator> simulator_;
+  std::shared_ptr<SimTCPControlUnit> tcpUnit_;
+  std::shared_ptr<SimForceTorqueObserver> forceTorqueObserver_;
 };
 
 }  // namespace scc::sim

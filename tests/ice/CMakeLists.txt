@@ -15,8 +15,8 @@ set_target_properties(PlanningSkillsGroupPlugin PROPERTIES LIBRARY_OUTPUT_DIRECT
                                                            PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
 scc_warnings(PlanningSkillsGroupPlugin)
 
-add_executable(scc_ice_tests CrashRecoveryTest.cpp RemoteEventsTest.cpp)
-target_link_libraries(scc_ice_tests PRIVATE scc_runtime_ice scc_check GTest::gtest_main)
+add_executable(scc_ice_tests CrashRecoveryTest.cpp RemoteEventsTest.cpp ComponentDependencyTest.cpp)
+target_link_libraries(scc_ice_tests PRIVATE scc_runtime_ice scc_check GTest::gtest_main GTest::gmock)
 target_compile_definitions(scc_ice_tests PRIVATE SCC_ICE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                  SCC_RUNTIME_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/runtime/data"
                                                  SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
@@ -34,3 +34,9 @@ add_test(NAME ice.run-leaves-no-offerer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run-leaves-no-offerer.sh $<TARGET_FILE:scc>
                  $<TARGET_FILE:scc-offerer> $<TARGET_FILE:IceTestPlugin> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(ice.crash-test-200 ice.run-leaves-no-offerer PROPERTIES LABELS ice TIMEOUT 120)
+
+# scc deploy + IceGrid across two network namespaces (needs CAP_NET_ADMIN, else skipped).
+add_test(NAME ice.icegrid-netns
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/icegrid-netns.sh $<TARGET_FILE:scc> $<TARGET_FILE:scc-offerer>
+                 ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(ice.icegrid-netns PROPERTIES LABELS "ice;netns" TIMEOUT 180 SKIP_RETURN_CODE 77)

@@ -1,7 +1,8 @@
 # Simulation tests (label sim): the ODE world, the robot models, the components over it, and the
 # pick-and-place chart run end to end by scc.
 add_executable(scc_sim_tests JointControlTest.cpp DeterminismTest.cpp GraspTest.cpp RobotModelTest.cpp
-                             ShippedRobotsTest.cpp SimComponentsTest.cpp)
+                             ShippedRobotsTest.cpp SimComponentsTest.cpp
+                             ConditionOrTest.cpp TcpControlTest.cpp)
 target_link_libraries(scc_sim_tests PRIVATE scc_sim_units GTest::gtest_main)
 target_compile_definitions(scc_sim_tests PRIVATE SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 scc_warnings(scc_sim_tests)
@@ -14,3 +15,12 @@ set_tests_properties(sim.pick-and-place PROPERTIES LABELS sim TIMEOUT 180)
 add_test(NAME sim.skills
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/skills.sh $<TARGET_FILE:scc> ${PROJECT_SOURCE_DIR} ${SCC_EXAMPLE_PLUGIN_DIR})
 set_tests_properties(sim.skills PROPERTIES LABELS sim TIMEOUT 180)
+
+# The waving chart of examples/Waving on two robots (one chart, two profiles), checked on the
+# joint trajectory that --sim-record writes; and ArmarX scenario files (--scenario).
+add_test(NAME sim.waving
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/waving.sh $<TARGET_FILE:scc> ${PROJECT_SOURCE_DIR} ${SCC_EXAMPLE_PLUGIN_DIR})
+set_tests_properties(sim.waving PROPERTIES LABELS sim TIMEOUT 180)
+add_test(NAME sim.scenario
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenario.sh $<TARGET_FILE:scc> ${PROJECT_SOURCE_DIR} ${SCC_EXAMPLE_PLUGIN_DIR})
+set_tests_properties(sim.scenario PROPERTIES LABELS sim TIMEOUT 180)

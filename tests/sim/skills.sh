@@ -26,8 +26,8 @@ expect "MoveJoints reaches its target" 0 '^sim: joint arm_joint_1 = 0\.(49|50|51
   "$mc" MoveJoints -i 'jointTargets={"arm_joint_1": 0.5}'
 expect "MoveJoints on an unknown joint" 3 "no movable joint 'arm_joint_9'" -- \
   "$mc" MoveJoints -i 'jointTargets={"arm_joint_9": 0.5}'
-expect "MoveJoints beyond a limit times out" 3 'not within 0.02 of the targets after 300 ms: arm_joint_2 at 1\.(4|5)[0-9]* \(target 3\)' -- \
-  "$mc" MoveJoints -i 'jointTargets={"arm_joint_2": 3.0}' -i timeoutMs=300
+expect "MoveJoints beyond a limit times out" 3 'not within 0.02 of the targets after 1500 ms: arm_joint_2 at 1\.(4|5)[0-9]* \(target 3\)' -- \
+  "$mc" MoveJoints -i 'jointTargets={"arm_joint_2": 3.0}' -i timeoutMs=1500
 expect "CloseHand on nothing, requireObject" 3 "hand 'Gripper' closed on nothing" -- \
   "$hg" CloseHand -i requireObject=true
 expect "OpenHand on an unknown hand" 3 "no hand 'Hand9'" -- "$hg" OpenHand -i 'hand="Hand9"'
@@ -37,4 +37,29 @@ expect "MovePlatform drives to a pose" 0 '^sim: platform at \((49[0-9]|50[0-9])\
 expect "MovePlatform times out" 3 'MovePlatform: [0-9.]+ mm and [0-9.]+ rad from the target after 50 ms' -- \
   "$pg" MovePlatform -i x=5000 -i timeoutMs=50
 expect "StopRobot" 0 '^end state: Success' -- "$mc" StopRobot
+# Timeouts run on simulated time: after a 300 ms timeout the joint has moved 0.3 s worth (about
+# 0.5 rad), even at --sim-speed max (on wall time it would have reached its limit, 1.5 rad).
+expect "A timeout is simulated time" 3 'after 300 ms: arm_joint_2 at 0\.[0-9]+ \(target 3\)' -- \
+  "$mc" MoveJoints -i 'jointTargets={"arm_joint_2": 3.0}' -i timeoutMs=300
+expect "ShapeHand takes a named shape" 0 '^sim: joint gripper_finger_joint_l = 1[45]\.[0-9]' -- \
+  "$hg" ShapeHand -i 'shape="Half"'
+expect "ShapeHand with an unknown shape" 3 "hand 'Gripper' has no shape 'Fist' \(it has Open, Closed, Half\)" -- \
+  "$hg" ShapeHand -i 'shape="Fist"'
+tg=$skills/TCPControlGroup/TCPControlGroup.scgxml
+expect "MoveTCP reaches a position" 0 '^end state: Success' -- \
+  "$tg" MoveTCP -i x=300 -i y=100 -i z=250
+expect "MoveTCP on an unknown chain" 3 "no kinematic chain 'LeftArm' \(it has Arm\)" -- \
+  "$tg" MoveTCP -i 'chain="LeftArm"' -i x=300 -i y=0 -i z=250
+expect "MoveTCP out of reach times out" 3 "MoveTCP: TCP of 'Arm' is [0-9.]+ mm from the target after 300 ms" -- \
+  "$tg" MoveTCP -i x=2000 -i y=0 -i z=250 -i timeoutMs=300
+# The iCub at its table: the right TCP forward of the hanging pose, a compliant
+# hold of the free hand, and a sensor it does not have.
+sim=(--scene "$src/examples/robots/icub-table.scene.json" --sim-speed max --plugin-path "$plugins")
+expect "MoveTCP on the iCub's right arm" 0 '^end state: Success' -- \
+  "$tg" MoveTCP -i 'chain="RightArm"' -i x=150 -i y=-150 -i z=600
+expect "ZeroForce holds a free hand" 0 '^end state: Success' -- "$tg" ZeroForce
+expect "ZeroForce on an unknown sensor" 3 "no force/torque sensor 'FT X'" -- \
+  "$tg" ZeroForce -i 'sensor="FT X"'
+expect "ShapeHand Pinch on the iCub" 0 '^sim: joint r_hand_thumb = 1[12]\.[0-9]' -- \
+  "$hg" ShapeHand -i 'hand="RightHand"' -i 'shape="Pinch"'
 [[ $fails -eq 0 ]]

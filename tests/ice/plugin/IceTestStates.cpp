@@ -5,7 +5,9 @@
 #include <string>
 
 #include "runtime/Plugin.h"
+#include "runtime/StatechartContext.h"
 #include "runtime/UserState.h"
+#include "runtime/components/KinematicUnit.h"
 
 namespace IceRemoteGroup {
 
@@ -41,9 +43,26 @@ class Tally : public UserState {
 
 }  // namespace IceRemoteGroup
 
+namespace IceComponentGroup {
+
+// How many joints the group's kinematic unit has: a call to the component (over Ice in an
+// offerer), so that a test sees the component is used, not just pinged.
+class CountJoints : public scc::runtime::UserState {
+ public:
+  void onEnter() override {
+    auto unit = getContext().getComponent<scc::components::KinematicUnit>(
+        "RobotAPIInterfaces.kinematicUnit");
+    setOutput("joints", static_cast<int>(unit->jointNames().size()));
+    sendEvent("Done");
+  }
+};
+
+}  // namespace IceComponentGroup
+
 SCC_STATECHART_PLUGIN(registry) {
   registry.add<IceRemoteGroup::Echo>("IceRemoteGroup", "Echo");
   registry.add<IceRemoteGroup::Hold>("IceRemoteGroup", "Hold");
+  registry.add<IceComponentGroup::CountJoints>("IceComponentGroup", "CountJoints");
   for (int k = 1; k <= 8; ++k)
     registry.add<IceRemoteGroup::Tally>("IceRemoteGroup", "Tally" + std::to_string(k));
 }

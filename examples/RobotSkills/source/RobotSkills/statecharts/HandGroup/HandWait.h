@@ -5,15 +5,18 @@
 #include <functional>
 #include <thread>
 
+#include "runtime/StatechartClock.h"
+
 namespace HandGroup {
 
 // Polls `done` every 2 ms; false when `timeoutMs` passed or `stopped` turned true first.
 inline bool waitForHand(int timeoutMs, const std::function<bool()>& done,
                         const std::function<bool()>& stopped) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
+  // On the statechart clock: simulated time when scc run drives the simulator.
+  const scc::runtime::Deadline deadline{std::chrono::milliseconds(timeoutMs)};
   while (!stopped()) {
     if (done()) return true;
-    if (std::chrono::steady_clock::now() >= deadline) return false;
+    if (deadline.passed()) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return false;

@@ -6,7 +6,7 @@
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"Gripper"}}' docValue="Gripper"/>
 		</Parameter>
 		<Parameter name="timeoutMs" type="::armarx::IntVariantData" docType="int" optional="no">
-			<Description>Failure when the hand is not open after this long (wall time)</Description>
+			<Description>Failure when the hand is not open after this long (simulated time on the simulator)</Description>
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::IntVariantData","value":5000}}' docValue="5000"/>
 		</Parameter>
 	</InputParameters>

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <thread>
 
+#include "runtime/StatechartClock.h"
+
 namespace MotionControlGroup {
 
 using ::scc::components::ControlMode;
@@ -44,10 +46,10 @@ void MoveJoints::onEnter() {
 }
 
 void MoveJoints::run() {
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::milliseconds(in.gettimeoutMs());
+  // On the statechart clock: simulated time when scc run drives the simulator.
+  const ::scc::runtime::Deadline deadline{std::chrono::milliseconds(in.gettimeoutMs())};
   while (!isRunningTaskStopped()) {
-    if (std::chrono::steady_clock::now() >= deadline) {
+    if (deadline.passed()) {
       const auto angles = getKinematicUnitObserver()->jointAngles();
       std::ostringstream why;
       why << "MoveJoints: not within " << in.gettolerance() << " of the targets after "

@@ -5,7 +5,7 @@
 			<Description>Target angle per joint (rad; mm for prismatic joints)</Description>
 		</Parameter>
 		<Parameter name="timeoutMs" type="::armarx::IntVariantData" docType="int" optional="no">
-			<Description>Failure when the joints are not there after this long (wall time)</Description>
+			<Description>Failure when the joints are not there after this long (simulated time on the simulator)</Description>
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::IntVariantData","value":10000}}' docValue="10000"/>
 		</Parameter>
 		<Parameter name="tolerance" type="::armarx::FloatVariantData" docType="float" optional="no">

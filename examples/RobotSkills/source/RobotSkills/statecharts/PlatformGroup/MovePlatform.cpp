@@ -1,5 +1,7 @@
 #include "MovePlatform.h"
 
+#include "runtime/StatechartClock.h"
+
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -16,8 +18,7 @@ void MovePlatform::onEnter() {
 void MovePlatform::run() {
   auto state = getRobotStateComponent();
   const std::string base = state->rootFrame();
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::milliseconds(in.gettimeoutMs());
+  const ::scc::runtime::Deadline deadline{std::chrono::milliseconds(in.gettimeoutMs())};
   float distance = 0, yawError = 0;
   while (!isRunningTaskStopped()) {
     const Eigen::Matrix4f pose = state->globalPose(base);
@@ -28,7 +29,7 @@ void MovePlatform::run() {
       emit<Success>();
       return;
     }
-    if (std::chrono::steady_clock::now() >= deadline) {
+    if (deadline.passed()) {
       getPlatformUnit()->stop();
       std::ostringstream why;
       why << "MovePlatform: " << distance << " mm and " << yawError << " rad from the target after "

@@ -10,7 +10,7 @@
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":10.0}}' docValue="10.0"/>
 		</Parameter>
 		<Parameter name="timeoutMs" type="::armarx::IntVariantData" docType="int" optional="no">
-			<Description>Failure when the platform is not there after this long (wall time)</Description>
+			<Description>Failure when the platform is not there after this long (simulated time on the simulator)</Description>
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::IntVariantData","value":20000}}' docValue="20000"/>
 		</Parameter>
 		<Parameter name="x" type="::armarx::FloatVariantData" docType="float" optional="no">

@@ -1,0 +1,25 @@
+// User code of state ZeroForce (group TCPControlGroup): a compliant hold of a TCP.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "ZeroForce.generated.h"
+
+namespace TCPControlGroup {
+
+class ZeroForce : public ZeroForceGeneratedBase<ZeroForce> {
+ public:
+  // Checks the chain and the sensor (unknown ones fail at once, naming them).
+  void onEnter() override;
+  // Tares the sensor 200 ms after entry (averaged, global frame: the hand's own weight counts
+  // as no force), then moves the TCP along the external force (gain mm/s per N) so a push moves the
+  // hand away, until the force has stayed below the threshold for holdMs: Success; Failure at the
+  // timeout with the force left.
+  void run() override;
+  void onExit() override;
+
+ private:
+  Eigen::Vector3f tare_ = Eigen::Vector3f::Zero();
+};
+
+}  // namespace TCPControlGroup
