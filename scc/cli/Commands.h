@@ -57,6 +57,8 @@ struct RunOptions {
   // Ice.Default.Locator of an Ice properties file, instead of started by scc run.
   std::optional<std::string> locator;    // --locator PROXY
   std::optional<std::string> iceConfig;  // --ice-config FILE
+  // How long the top state's group waits for its components (its Proxies) over Ice.
+  int componentTimeoutMs = 20000;
   std::string groupFile;
   std::string state;
 };

@@ -76,6 +76,7 @@ class IceDistributedRun : public DistributedRun {
   }
 
  private:
+  std::shared_ptr<Ice::Communicator> communicator() const override { return communicator_; }
   std::shared_ptr<Ice::Communicator> communicator_;
   std::unique_ptr<wire::LocalLocator> locator_;
   std::unique_ptr<wire::OffererLauncher> launcher_;
@@ -129,6 +130,7 @@ class DeployedRun : public DistributedRun {
   }
 
  private:
+  std::shared_ptr<Ice::Communicator> communicator() const override { return communicator_; }
   std::shared_ptr<Ice::Communicator> communicator_;
   std::vector<std::string> groups_;
   std::unique_ptr<wire::IceRemoteStates> remote_;

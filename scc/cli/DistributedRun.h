@@ -8,19 +8,27 @@
 #include <vector>
 
 #include "runtime/RemoteStates.h"
+
+namespace Ice {
+class Communicator;
+}
 #include "scc/cli/Commands.h"
 
 namespace scc::cli {
 
 class DistributedRun {
-public:
+ public:
   // Starts the offerers of `remoteGroups` and waits until each answers; null with `error` if
   // one cannot be started (those already started are stopped). With --locator/--ice-config
   // the offerers are deployed ones (scc deploy): only waits until each answers there.
-  static std::unique_ptr<DistributedRun> start(const RunOptions& options, const std::vector<std::string>& packageRoots,
-                                               const std::vector<std::string>& remoteGroups, std::string& error);
+  static std::unique_ptr<DistributedRun> start(const RunOptions& options,
+                                               const std::vector<std::string>& packageRoots,
+                                               const std::vector<std::string>& remoteGroups,
+                                               std::string& error);
   virtual ~DistributedRun() = default;
   virtual runtime::RemoteStates& remoteStates() = 0;
+  // The communicator whose locator finds the offerers, and the components (the top group's).
+  [[nodiscard]] virtual std::shared_ptr<Ice::Communicator> communicator() const = 0;
   // Stops the offerers (idempotent; the destructor does it too).
   virtual void stop() = 0;
 };

@@ -133,6 +133,12 @@ int main(int argc, char** argv) {
       ->add_option("--ice-config", run.iceConfig,
                    "Ice properties for the deployed offerers (Ice.Default.Locator, ...)")
       ->type_name("FILE");
+  cmdRun
+      ->add_option("--component-timeout-ms", run.componentTimeoutMs,
+                   "Without a simulated robot, how long the top state's group waits for the "
+                   "components its Proxies name (Ice objects found through the locator)")
+      ->capture_default_str()
+      ->type_name("MS");
   cmdRun->add_option("GROUPFILE", run.groupFile, "The group file (*.scgxml)")->required();
   cmdRun->add_option("STATE", run.state, "The state to run")->required();
 

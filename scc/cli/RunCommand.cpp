@@ -14,6 +14,7 @@
 #include "runtime/StateLibrary.h"
 #include "runtime/Statechart.h"
 #include "runtime/Trace.h"
+#include "runtime/ice/IceComponents.h"
 #include "scc/check/Validator.h"
 #include "scc/cli/Commands.h"
 #include "scc/cli/DistributedRun.h"
@@ -178,7 +179,8 @@ int runRun(const RunOptions& options) {
   runtime::StateLibrary library(session.workspace, build);
   // Every group but the top state's runs in its own offerer process, unless --single-process.
   std::unique_ptr<DistributedRun> distributed;
-  if (!options.singleProcess && !sim && closure.size() > 1) {
+  const bool deployed = options.locator.has_value() || options.iceConfig.has_value();
+  if (!options.singleProcess && !sim && (closure.size() > 1 || deployed)) {
     std::vector<std::string> others;
     for (const model::Group* g : closure) {
       if (g != &group) others.push_back(g->name);
@@ -196,7 +198,39 @@ int runRun(const RunOptions& options) {
     }
   }
 
-  runtime::Statechart chart(*program, sim ? sim->components() : nullptr);
+  // The top state's group runs here: without a simulated robot, its components are Ice objects
+  // found through the same locator, and its states start only once they all answer (as an
+  // offerer's do); the group is told when one goes away and when it is back.
+  std::unique_ptr<wire::IceComponentDirectory> topComponents;
+  if (distributed && !sim) {
+    const runtime::GroupRuntime& topGroup = *(*program)->top()->group;
+    auto names = wire::componentNames(topGroup);
+    if (!names.empty()) {
+      topComponents =
+          std::make_unique<wire::IceComponentDirectory>(distributed->communicator(), names);
+      std::vector<std::string> missing;
+      std::cerr << "scc run: group '" << topGroup.name << "': waiting for its components\n";
+      if (!topComponents->waitReachable(std::chrono::milliseconds(options.componentTimeoutMs),
+                                        missing)) {
+        std::cerr << "scc run: group '" << topGroup.name << "': components not reachable after "
+                  << options.componentTimeoutMs << " ms: " << scc::join(missing, ", ")
+                  << " (start them, or check the locator)\n";
+        return kExitInternal;
+      }
+      topComponents->watch(
+          std::chrono::milliseconds(50),
+          [name = topGroup.name](bool all, const std::vector<std::string>& gone) {
+            if (all) {
+              std::cerr << "scc run: group '" << name << "': its components are back\n";
+            } else {
+              std::cerr << "scc run: group '" << name
+                        << "': a component went away: " << scc::join(gone, ", ") << '\n';
+            }
+          });
+    }
+  }
+
+  runtime::Statechart chart(*program, sim ? sim->components() : topComponents.get());
   if (sim) sim->attach(chart);
   chart.setTrace(trace.get());
   chart.setStateLibrary(&library);

@@ -21,9 +21,10 @@ target_compile_definitions(scc_ice_tests PRIVATE SCC_ICE_TEST_DATA="${CMAKE_CURR
                                                  SCC_RUNTIME_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/runtime/data"
                                                  SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
                                                  SCC_OFFERER="$<TARGET_FILE:scc-offerer>"
+                                                 SCC_BINARY="$<TARGET_FILE:scc>"
                                                  SCC_ICE_TEST_PLUGIN="$<TARGET_FILE:IceTestPlugin>")
 scc_warnings(scc_ice_tests)
-add_dependencies(scc_ice_tests scc-offerer IceTestPlugin)
+add_dependencies(scc_ice_tests scc scc-offerer IceTestPlugin)
 gtest_discover_tests(scc_ice_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ice TIMEOUT 120)
 
 # The scripts drive the real scc run; they record every offerer's PID through SCC_OFFERER.

@@ -6,6 +6,8 @@
 // well-known object "kinematicUnit" (the name the group's configuration would otherwise give).
 #include <fcntl.h>
 #include <gmock/gmock.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -163,6 +165,88 @@ TEST(IceComponents, GroupStartsWhenItsComponentIsUpWaitsWhileItIsGoneAndResumes)
   launcher.stopAll();
   EXPECT_NE(kill(pid, 0), 0) << "offerer " << pid << " is still there";
   EXPECT_EQ(launcher.restarts(), 0) << slurp(log);
+}
+
+// Runs `scc run ARGS...` with its standard output and error in `log`; returns its PID.
+pid_t spawnSccRun(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> argv = {SCC_BINARY, "run"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> raw;
+  for (std::string& a : argv)
+    raw.push_back(a.data());
+  raw.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, raw[0], &actions, nullptr, raw.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+// The top state's group runs in scc run itself: it too starts only once the components its
+// Proxies name answer through the locator (here the test's own, as IceGrid's would be).
+TEST(IceComponents, SccRunStartsTheTopGroupOnlyOnceItsComponentsAnswer) {
+  test::TempDir tmp;
+  const std::string log = tmp.file("run.log");
+  auto communicator = wire::makeCommunicator();
+  Ice::CommunicatorHolder holder(communicator);
+  auto locator = std::make_unique<wire::LocalLocator>(communicator);
+  const std::string group =
+      (test::iceData() / "source/IceTests/statecharts/IceComponentGroup/IceComponentGroup.scgxml")
+          .string();
+  pid_t pid = spawnSccRun({"--no-default-package-path", "--plugin", SCC_ICE_TEST_PLUGIN,
+                           "--locator", locator->proxy(), group, "CountJoints"},
+                          log);
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(test::eventually(
+      [&] { return slurp(log).find("waiting for its components") != std::string::npos; }, 20s))
+      << slurp(log);
+  std::this_thread::sleep_for(1s);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, WNOHANG), 0) << "scc run did not wait:\n" << slurp(log);
+  EXPECT_EQ(slurp(log).find("end state"), std::string::npos)
+      << "the state ran without its component";
+
+  auto component = std::make_unique<ComponentServer>(communicator, *locator);
+  pid_t done = 0;
+  ASSERT_TRUE(test::eventually(
+      [&] {
+        done = waitpid(pid, &status, WNOHANG);
+        return done == pid;
+      },
+      30s))
+      << slurp(log);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << slurp(log);
+  EXPECT_THAT(slurp(log), HasSubstr("end state: Done"));
+  EXPECT_THAT(slurp(log), HasSubstr("output joints = 3"));
+}
+
+// Without the component, scc run gives up after --component-timeout-ms, naming it.
+TEST(IceComponents, SccRunNamesTheComponentThatNeverAnswers) {
+  test::TempDir tmp;
+  const std::string log = tmp.file("run.log");
+  auto communicator = wire::makeCommunicator();
+  Ice::CommunicatorHolder holder(communicator);
+  auto locator = std::make_unique<wire::LocalLocator>(communicator);
+  const std::string group =
+      (test::iceData() / "source/IceTests/statecharts/IceComponentGroup/IceComponentGroup.scgxml")
+          .string();
+  pid_t pid =
+      spawnSccRun({"--no-default-package-path", "--plugin", SCC_ICE_TEST_PLUGIN, "--locator",
+                   locator->proxy(), "--component-timeout-ms", "1000", group, "CountJoints"},
+                  log);
+  ASSERT_GT(pid, 0);
+  int status = 0;
+  ASSERT_TRUE(test::eventually([&] { return waitpid(pid, &status, WNOHANG) == pid; }, 30s))
+      << slurp(log);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 4) << slurp(log);
+  EXPECT_THAT(slurp(log),
+              HasSubstr("group 'IceComponentGroup': components not reachable after 1000 ms: "
+                        "RobotAPIInterfaces.kinematicUnit"));
 }
 
 }  // namespace
