@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "runtime/Event.h"
-#include "runtime/LevelMutex.h"
 #include "runtime/Program.h"
 #include "runtime/RingQueue.h"
 
@@ -39,7 +38,7 @@ struct Level {
   std::mutex queueMutex;  // leaf lock: guards `queue` only
   RingQueue<Event> queue;
   std::atomic<std::uint32_t> queued{0};  // queue.size(), readable without the lock
-  LevelMutex processMutex;               // held while a thread processes or breaks this level
+  std::mutex processMutex;               // held while a thread processes or breaks this level
   // Counters, written only by the thread holding processMutex (so no read-modify-write).
   std::atomic<std::uint64_t> processed{0};
   std::atomic<std::uint64_t> dropped{0};
