@@ -448,14 +448,8 @@ void Statechart::enter(Instance& i, std::string& error) {
   }
   if (spec.timeout) {
     EventId event = spec.timeout->first;
-    timers_.schedule(std::chrono::milliseconds(spec.timeout->second), [this, &i, g, event] {
-      if (!i.isVisit(g)) return;
-      Event e;
-      e.id = event;
-      e.source = &i;
-      e.generation = g;
-      post(std::move(e));
-    });
+    timers_.schedule(std::chrono::milliseconds(spec.timeout->second),
+                     [this, &i, g, event] { postForVisit(i, g, event); });
   }
   for (const ConditionSpec& c : spec.conditions) {
     std::string why = addCondition(i, g, c);
@@ -466,6 +460,17 @@ void Statechart::enter(Instance& i, std::string& error) {
   }
   if (spec.hasSubstates()) enterChildren(i);
   if (spec.hasRun && i.user && i.isVisit(g)) startRun(i, g);
+}
+
+// A timeout or a condition fires for the visit that set it up; once that visit is over the
+// event is not even queued (a later visit of the same instance has its own timer/condition).
+void Statechart::postForVisit(Instance& i, std::uint64_t generation, EventId event) {
+  if (!i.isVisit(generation)) return;
+  Event e;
+  e.id = event;
+  e.source = &i;
+  e.generation = generation;
+  post(std::move(e));
 }
 
 std::string Statechart::addCondition(Instance& i, std::uint64_t g, const ConditionSpec& c) {
@@ -482,17 +487,8 @@ std::string Statechart::addCondition(Instance& i, std::uint64_t g, const Conditi
     if (std::uint32_t k = i.spec.locals.find(name); k != kNone) return i.locals.values[k];
     return std::nullopt;
   };
-  std::uint64_t handle = conditions_->install(
-      c, owner,
-      [this, &i, g, event] {
-        if (!i.isVisit(g)) return;
-        Event e;
-        e.id = event;
-        e.source = &i;
-        e.generation = g;
-        post(std::move(e));
-      },
-      why);
+  std::uint64_t handle =
+      conditions_->install(c, owner, [this, &i, g, event] { postForVisit(i, g, event); }, why);
   if (handle == 0) return "state '" + i.path + "': condition '" + c.expression + "': " + why;
   std::lock_guard lock(i.conditionMutex);
   if (!i.isVisit(g)) {

@@ -124,6 +124,7 @@ class Statechart {
   friend class UserState;
   Level& levelOf(const Instance& source);
   void drainPending();
+  void postForVisit(Instance& i, std::uint64_t generation, EventId event);
   void drain(Level& level, Instance* parent);
   void processQueue(Level& level, Instance* parent);
   void dispatch(Level& level, Instance* parent, Event& e);
