@@ -15,3 +15,15 @@ foreach(group MotionControlGroup HandGroup PlatformGroup PickAndPlaceGroup TCPCo
     OUTPUT_DIRECTORY ${SCC_EXAMPLE_PLUGIN_DIR})
   scc_warnings(${group}Plugin)
 endforeach()
+
+# The head's skills (LookTo): a wrapper group of its own, so charts that look somewhere depend on
+# HeadGroup, not on the kinematic unit and the robot state (paper 4.3).
+scc_add_statechart_group(HeadGroupPlugin
+  GROUP RobotSkills/source/RobotSkills/statecharts/HeadGroup/HeadGroup.scgxml
+  OUTPUT_DIRECTORY ${SCC_EXAMPLE_PLUGIN_DIR})
+scc_warnings(HeadGroupPlugin)
+# VisualServo and the reactive grasp of paper figure 14 (a force condition around the servo).
+scc_add_statechart_group(VisualServoGroupPlugin
+  GROUP RobotSkills/source/RobotSkills/statecharts/VisualServoGroup/VisualServoGroup.scgxml
+  OUTPUT_DIRECTORY ${SCC_EXAMPLE_PLUGIN_DIR})
+scc_warnings(VisualServoGroupPlugin)

@@ -429,6 +429,7 @@ void OdePhysics::setHand(int index, HandState::Command command, int shape) {
 void OdePhysics::step() {
   updatePlatform();
   applyControllers();
+  applyExternalForces();
   for (auto& o : objects_)
     o->touchedBy = 0;
   dSpaceCollide(space_, this, &OdePhysics::nearCallback);
@@ -443,6 +444,27 @@ void OdePhysics::step() {
   time_ = double(steps_) * options_.stepSize;  // no drift from summing
   readJoints();
   updateHands();
+}
+
+void OdePhysics::setExternalForce(const std::string& name, const Eigen::Vector3f& force) {
+  if (force.isZero())
+    externalForces_.erase(name);
+  else
+    externalForces_[name] = force.cast<double>();
+}
+
+// ODE clears a body's accumulated forces after every step: a held push is added again each step.
+// Names are resolved here, so a removed object simply stops being pushed.
+void OdePhysics::applyExternalForces() {
+  for (const auto& [name, force] : externalForces_) {
+    dBodyID body = nullptr;
+    if (const auto link = model_ ? model_->linkIndex(name) : std::nullopt)
+      body = bodies_[std::size_t(linkBody_[std::size_t(*link)])];
+    else
+      for (const auto& o : objects_)
+        if (o->name == name) body = o->body;
+    if (body && !dBodyIsKinematic(body)) dBodyAddForce(body, force.x(), force.y(), force.z());
+  }
 }
 
 void OdePhysics::nearCallback(void* data, dGeomID a, dGeomID b) {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <deque>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,6 +43,9 @@ class OdePhysics {
   void stopPlatform();
   // Hands by index (RobotModel::hands() order); shape indexes the hand's shapes map.
   void setHand(int hand, HandState::Command command, int shape);
+  // A force (N, world frame) on the body of a robot link or a dynamic object, at its centre of
+  // mass, applied on every step until it is set to zero (World::setExternalForce).
+  void setExternalForce(const std::string& name, const Eigen::Vector3f& force);
 
   void step();
   // Writes the current state into `out`, reusing its storage (no allocation once sized).
@@ -97,6 +101,7 @@ class OdePhysics {
     int graspBody = -1;
   };
 
+  void applyExternalForces();
   static void nearCallback(void* data, dGeomID a, dGeomID b);
   void collide(dGeomID a, dGeomID b);
   void applyControllers();
@@ -136,7 +141,8 @@ class OdePhysics {
   Eigen::Vector3d platformTarget_ = Eigen::Vector3d::Zero();  // x, y (m), yaw
   Eigen::Vector3d platformVelocity_ = Eigen::Vector3d::Zero();  // as applied, platform frame
 
-  std::vector<std::unique_ptr<Object>> objects_;  // in the order added
+  std::vector<std::unique_ptr<Object>> objects_;           // in the order added
+  std::map<std::string, Eigen::Vector3d> externalForces_;  // by link or object name, N
   GeomTag groundTag_;
   dGeomID ground_ = nullptr;
 

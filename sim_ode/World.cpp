@@ -125,6 +125,16 @@ void World::removeObject(const std::string& name) {
   pending_.push_back([=](OdePhysics& p) { p.removeObject(name); });
 }
 
+void World::setExternalForce(const std::string& name, const Eigen::Vector3f& force) {
+  if (!force.allFinite())
+    throw std::invalid_argument("setExternalForce '" + name + "': the force is not finite");
+  std::lock_guard lock(commandMutex_);
+  const bool isLink = robot_ && robot_->linkIndex(name).has_value();
+  if (!isLink && !objectNames_.count(name))
+    throw std::invalid_argument("setExternalForce: no robot link or object '" + name + "'");
+  pending_.push_back([=](OdePhysics& p) { p.setExternalForce(name, force); });
+}
+
 bool World::hasObject(const std::string& name) const {
   std::lock_guard lock(commandMutex_);
   return objectNames_.count(name) > 0;

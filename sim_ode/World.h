@@ -143,6 +143,12 @@ class World {
   void closeHand(const std::string& hand);
   // A shape of the side file, or "Open" / "Closed". Throws std::invalid_argument for others.
   void setHandShape(const std::string& hand, const std::string& shape);
+  // An external push (a hand pressing on the robot, a test's disturbance): `force` (N, world
+  // frame) acts on the body of the robot link or object `name`, at its centre of mass, on every
+  // step until it is set again (a zero force ends it). Links lumped into one body share it; a
+  // kinematic body (a platform) and a static table ignore it. Throws std::invalid_argument for an
+  // unknown name.
+  void setExternalForce(const std::string& name, const Eigen::Vector3f& force);
 
   // ---- stepping (one thread at a time) ----
   void step(int count = 1);

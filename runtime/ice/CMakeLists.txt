@@ -22,7 +22,9 @@ set_source_files_properties(${generated_sources} PROPERTIES COMPILE_OPTIONS "-w"
 
 scc_library(scc_runtime_ice
   SOURCES ${generated_sources} IceValues.cpp IceSetup.cpp IceRemoteStates.cpp OffererServant.cpp LocalLocator.cpp
-          OffererLauncher.cpp IceComponents.cpp
+          OffererLauncher.cpp IceComponents.cpp ComponentWire.cpp ComponentKinds.cpp ComponentServer.cpp
+          IceKinematicUnit.cpp IceHandUnit.cpp IcePlatformUnit.cpp IceTCPControlUnit.cpp IceRobotStateComponent.cpp
+          IceObservers.cpp
   PUBLIC_DEPS scc_runtime Ice::Ice++11
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(scc_runtime_ice SYSTEM PUBLIC $<BUILD_INTERFACE:${generated_dir}>)

@@ -1,9 +1,9 @@
 #pragma once
 // Components over Ice (paper 3.3.6, 5.1): a group's offerer uses the units of a simulation or
-// robot in another process. A servant wraps a C++ component object (runtime/components/*.h);
-// a client implements the same C++ interface by calling the proxy, so user code cannot tell.
-// The directory finds a group's components as well-known Ice objects through the locator
-// (the launcher's, or IceGrid's), by the names in the group's configuration.
+// robot in another process. The servants and clients are in ComponentAdapters.h (which kinds
+// travel: ComponentKinds.h), the serving side in ComponentServer.h. The directory finds a
+// group's components as well-known Ice objects through the locator (the launcher's, or
+// IceGrid's), by the names in the group's configuration.
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -18,31 +18,32 @@
 
 #include "runtime/Program.h"
 #include "runtime/StatechartContext.h"
-#include "runtime/components/KinematicUnit.h"
-#include "runtime/ice/Components.h"
+#include "runtime/ice/ComponentAdapters.h"
 
 namespace scc::wire {
-
-// Serves a C++ KinematicUnit as scc::wire::KinematicUnit.
-std::shared_ptr<Ice::Object> makeKinematicUnitServant(std::shared_ptr<components::KinematicUnit> unit);
-// A C++ KinematicUnit that calls the proxy (an Ice error becomes std::runtime_error, and so
-// the calling state's Failure).
-std::shared_ptr<components::KinematicUnit> makeKinematicUnitClient(std::shared_ptr<KinematicUnitPrx> proxy);
 
 // The Ice identity of each component a group uses: the configured name
 // ("ArmarX.<Group>RemoteStateOfferer.KinematicUnitName = Armar3KinematicUnit"), else the
 // proxy key's member ("kinematicUnit").
 std::map<std::string, std::string> componentNames(const runtime::GroupRuntime& group);
 
+// What a process that has the components serves (ComponentServer's names, identity -> proxy
+// key): every kind under its catalogue member ("handUnit"), and under every name `groups`
+// configure for it, so that any group of the run finds it.
+std::map<std::string, std::string> servedComponentNames(
+    const std::vector<runtime::GroupRuntime>& groups);
+
 class IceComponentDirectory : public runtime::ComponentDirectory {
-public:
+ public:
   // `names`: proxy key -> Ice identity (componentNames()).
-  IceComponentDirectory(std::shared_ptr<Ice::Communicator> communicator, std::map<std::string, std::string> names);
+  IceComponentDirectory(std::shared_ptr<Ice::Communicator> communicator,
+                        std::map<std::string, std::string> names);
   ~IceComponentDirectory() override;
   IceComponentDirectory(const IceComponentDirectory&) = delete;
   IceComponentDirectory& operator=(const IceComponentDirectory&) = delete;
 
-  [[nodiscard]] std::shared_ptr<void> find(std::string_view proxyKey, std::type_index type) const override;
+  [[nodiscard]] std::shared_ptr<void> find(std::string_view proxyKey,
+                                           std::type_index type) const override;
 
   // The keys of the components that do not answer now.
   [[nodiscard]] std::vector<std::string> unreachable() const;
@@ -50,9 +51,10 @@ public:
   bool waitReachable(std::chrono::milliseconds timeout, std::vector<std::string>& missing) const;
   // Checks them every `period` and calls `changed(allReachable, missing)` whenever that
   // changes: the group is told when one goes away and when it is back.
-  void watch(std::chrono::milliseconds period, std::function<void(bool, const std::vector<std::string>&)> changed);
+  void watch(std::chrono::milliseconds period,
+             std::function<void(bool, const std::vector<std::string>&)> changed);
 
-private:
+ private:
   std::shared_ptr<Ice::Communicator> communicator_;
   std::map<std::string, std::string> names_;
   mutable std::mutex mutex_;

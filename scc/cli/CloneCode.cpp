@@ -39,50 +39,74 @@ std::vector<tooling::GroupRename> renamesFor(const clone::ClonePlan& plan,
   return out;
 }
 
-void rewriteCode(Session& session, const clone::ClonePlan& plan, clone::ClonedGroup& c,
-                 std::vector<clone::OutputFile*>& code) {
+// What the rewriting of one group's code needs; its headers are generated into `scratch`.
+std::optional<tooling::RewriteJob> jobFor(Session& session, const clone::ClonePlan& plan,
+                                          const clone::ClonedGroup& c,
+                                          const std::vector<clone::OutputFile*>& code,
+                                          const fs::path& scratch) {
   const model::Group& original = *c.planned->group;
-  std::string error;
-  tooling::Tooling* tool = loadTooling(error);
-  if (tool == nullptr) {
-    session.diags
-        .report(Rule::CloneNoTooling, fileLoc(session, code.front()->source),
-                "group '" + original.name +
-                    "' has C++ user code, which scc clone rewrites with Clang, but " + error)
-        .note("build scc with SCC_WITH_TOOLING=ON (Debian: libclang-19-dev, llvm-19-dev)");
-    return;
-  }
-  TempDir scratch;
-  auto flags = groupCompileFlags(session, original, scratch.path());
-  if (!flags) return;
+  auto flags = groupCompileFlags(session, original, scratch);
+  if (!flags) return std::nullopt;
   tooling::RewriteJob job;
   job.groupDir = fs::absolute(original.dir);  // Clang runs each file in its own folder
   job.compileArgs = *flags;
   job.renames = renamesFor(plan, *c.planned);
-  for (clone::OutputFile* f : code) {
+  for (const clone::OutputFile* f : code) {
     job.files.push_back(fs::absolute(f->source));
     job.renamedFiles[f->source.filename().string()] = f->path.filename().string();
   }
   job.renamedFiles[original.name + "StatechartContext.generated.h"] =
       c.group.name + "StatechartContext.generated.h";
-  auto texts = tool->rewrite(job, session.sources, session.diags);
-  for (clone::OutputFile* f : code) {
-    auto it = texts.find(fs::absolute(f->source));
-    if (it != texts.end()) f->contents = it->second;
-  }
+  return job;
+}
+
+bool loadedTooling(Session& session, const clone::ClonedGroup& c,
+                   const std::vector<clone::OutputFile*>& code, tooling::Tooling*& tool) {
+  if (tool != nullptr) return true;
+  std::string error;
+  tool = loadTooling(error);
+  if (tool != nullptr) return true;
+  session.diags
+      .report(Rule::CloneNoTooling, fileLoc(session, code.front()->source),
+              "group '" + c.planned->group->name +
+                  "' has C++ user code, which scc clone rewrites with Clang, but " + error)
+      .note("build scc with SCC_WITH_TOOLING=ON (Debian: libclang-19-dev, llvm-19-dev)");
+  return false;
 }
 
 }  // namespace
 
 void fillCodeAndCopies(Session& session, const clone::ClonePlan& plan,
-                       std::vector<clone::ClonedGroup>& clones) {
+                       std::vector<clone::ClonedGroup>& clones, unsigned threads) {
+  // All groups' code is rewritten in one go: one precompiled header, all threads busy.
+  tooling::Tooling* tool = nullptr;
+  TempDir scratch;
+  std::vector<tooling::RewriteJob> jobs;
+  std::vector<std::vector<clone::OutputFile*>> codeOfJob;
   for (clone::ClonedGroup& c : clones) {
     std::vector<clone::OutputFile*> code;
     for (clone::OutputFile& f : c.files) {
       if (f.kind == clone::FileKind::Copy) fillCopy(session, *c.planned->group, f);
       if (f.kind == clone::FileKind::Code) code.push_back(&f);
     }
-    if (!code.empty()) rewriteCode(session, plan, c, code);
+    if (code.empty() || !loadedTooling(session, c, code, tool)) continue;
+    if (auto job = jobFor(session, plan, c, code, scratch.path())) {
+      jobs.push_back(std::move(*job));
+      codeOfJob.push_back(std::move(code));
+    }
+  }
+  if (jobs.empty()) return;
+  tooling::RewriteOptions options;
+  options.threads = threads;
+  options.sharedHeaders = {kSharedHeader};
+  options.sharedArgs = sharedCompileFlags();
+  options.scratchDir = scratch.path();
+  auto texts = tool->rewrite(jobs, options, session.sources, session.diags);
+  for (const auto& code : codeOfJob) {
+    for (clone::OutputFile* f : code) {
+      auto it = texts.find(fs::absolute(f->source));
+      if (it != texts.end()) f->contents = it->second;
+    }
   }
 }
 

@@ -11,7 +11,8 @@
 namespace scc::cli {
 
 // Fills the contents of every Code and Copy file of the clones; problems are reported.
+// `threads`: how many C++ files are parsed at once.
 void fillCodeAndCopies(Session& session, const clone::ClonePlan& plan,
-                       std::vector<clone::ClonedGroup>& clones);
+                       std::vector<clone::ClonedGroup>& clones, unsigned threads);
 
 }  // namespace scc::cli

@@ -1,8 +1,10 @@
 // scc clone: copy statechart groups, and every group they use that has no clone yet, under a
 // prefix (paper 4.4, figure 8), so that a skill moves to another robot without manual edits.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <thread>
 
 #include "scc/cli/CloneCode.h"
 #include "scc/cli/Commands.h"
@@ -91,7 +93,8 @@ int runClone(const CloneOptions& options) {
                                            : std::nullopt);
   std::vector<clone::ClonedGroup> clones =
       clone::cloneGroups(session.workspace, plan, destination, uuids, session.diags);
-  fillCodeAndCopies(session, plan, clones);
+  unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+  fillCodeAndCopies(session, plan, clones, options.jobs != 0 ? options.jobs : cores);
   bool writable = clone::checkOutputs(clones, session.sources, session.diags);
   // --into: the profiles the clones name must be defined in the package they go to.
   std::optional<clone::ProfilesUpdate> profiles;

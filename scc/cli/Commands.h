@@ -53,6 +53,9 @@ struct RunOptions {
   std::optional<std::string> simSpeed;   // N or "max"
   std::optional<std::string> simRecord;  // --sim-record FILE.csv (scc/cli/SimRecord.h)
   std::optional<std::string> scenario;   // --scenario FILE.scx (scc/cli/SimScenario.h)
+  // --sim-offerers: with a simulated robot, the other groups run in offerers anyway and use
+  // its components over Ice (served by this process).
+  bool simOfferers = false;
   // Deployed offerers (scc deploy): found through this locator (IceGrid's registry) or the
   // Ice.Default.Locator of an Ice properties file, instead of started by scc run.
   std::optional<std::string> locator;    // --locator PROXY
@@ -113,6 +116,7 @@ struct CloneOptions {
   bool dryRun = false;
   std::vector<std::string> keep;          // --keep GROUP: not cloned, references stay
   std::optional<unsigned long> uuidSeed;  // --uuid-seed: the same uuids every run (tests)
+  unsigned jobs = 0;                      // -j: C++ files parsed at once (0: one per core)
   std::vector<std::string> groups;        // GROUP... (names or *.scgxml files)
 };
 int runClone(const CloneOptions& options);

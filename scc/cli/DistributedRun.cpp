@@ -65,6 +65,7 @@ class IceDistributedRun : public DistributedRun {
     return true;
   }
   runtime::RemoteStates& remoteStates() override { return *remote_; }
+  wire::LocalLocator& locator() { return *locator_; }
   void stop() override {
     if (stopped_) return;
     stopped_ = true;
@@ -166,7 +167,8 @@ std::unique_ptr<DistributedRun> startDeployed(const RunOptions& options,
 std::unique_ptr<DistributedRun> DistributedRun::start(const RunOptions& options,
                                                       const std::vector<std::string>& packageRoots,
                                                       const std::vector<std::string>& remoteGroups,
-                                                      std::string& error) {
+                                                      std::string& error,
+                                                      const BeforeOfferers& beforeOfferers) {
   if (options.locator || options.iceConfig) {
     try {
       return startDeployed(options, remoteGroups, error);
@@ -179,6 +181,8 @@ std::unique_ptr<DistributedRun> DistributedRun::start(const RunOptions& options,
     }
   }
   auto run = std::make_unique<IceDistributedRun>(options, packageRoots, remoteGroups);
+  if (beforeOfferers)
+    beforeOfferers(static_cast<DistributedRun&>(*run).communicator(), run->locator());
   if (!run->startAll(error)) return nullptr;  // the destructor stops those that started
   return run;
 }

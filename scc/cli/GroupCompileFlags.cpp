@@ -50,9 +50,17 @@ std::optional<std::vector<std::string>> groupCompileFlags(Session& session,
       return std::nullopt;
     }
   }
-  return std::vector<std::string>{"-std=c++20", "-I" + (scratch / group.name).string(),
-                                  "-I" + group.dir.string(), "-I" + sccIncludeDir().string(),
-                                  "-I" SCC_EIGEN_INCLUDE_DIR};
+  // The group's folders first, as scc_add_statechart_group has them.
+  std::vector<std::string> flags = sharedCompileFlags();
+  flags.insert(flags.begin() + 1, {"-I" + fs::absolute(scratch / group.name).string(),
+                                   "-I" + fs::absolute(group.dir).string()});
+  return flags;
+}
+
+// -std first: groupCompileFlags puts the group's folders after it.
+std::vector<std::string> sharedCompileFlags() {
+  return {"-std=c++20", "-I" + fs::absolute(sccIncludeDir()).string(),
+          "-I" + fs::absolute(SCC_EIGEN_INCLUDE_DIR).string()};
 }
 
 }  // namespace scc::cli

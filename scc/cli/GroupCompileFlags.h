@@ -24,8 +24,15 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-// Generates the group's headers under `scratch` and returns the flags; nullopt (reported)
-// when the group cannot be generated.
+// The flags that find scc's runtime headers and Eigen, a part of every group's flags.
+std::vector<std::string> sharedCompileFlags();
+
+// The header that every generated header includes (templates/*.generated.h.mustache), so
+// that all user code includes it: what clone precompiles once for all files.
+inline constexpr const char* kSharedHeader = "runtime/GeneratedState.h";
+
+// Generates the group's headers under `scratch` and returns the flags (absolute paths only);
+// nullopt (reported) when the group cannot be generated.
 std::optional<std::vector<std::string>> groupCompileFlags(Session& session,
                                                           const model::Group& group,
                                                           const std::filesystem::path& scratch);

@@ -124,6 +124,9 @@ int main(int argc, char** argv) {
                    "Offer only the simulated components this ArmarX scenario lists (its "
                    "applications); its KinematicUnitSimulation config may name the robot")
       ->type_name("FILE.scx");
+  cmdRun->add_flag("--sim-offerers", run.simOfferers,
+                   "With a simulated robot, run every group but the top state's in its own "
+                   "scc-offerer anyway; they use the robot's components over Ice (served here)");
   cmdRun
       ->add_option("--locator", run.locator,
                    "Use the offerers deployed with scc deploy, found through this IceGrid locator "
@@ -268,6 +271,10 @@ int main(int argc, char** argv) {
   cmdClone
       ->add_option("--uuid-seed", clone.uuidSeed,
                    "Make the new uuids from this seed (the same every run)")
+      ->type_name("N");
+  cmdClone
+      ->add_option("-j,--jobs", clone.jobs,
+                   "Parse this many C++ files at once (default: one per core)")
       ->type_name("N");
   cmdClone->add_option("GROUP", clone.groups, "Group name, or group file (*.scgxml)")->required();
 

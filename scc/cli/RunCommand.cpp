@@ -14,7 +14,9 @@
 #include "runtime/StateLibrary.h"
 #include "runtime/Statechart.h"
 #include "runtime/Trace.h"
+#include "runtime/ice/ComponentServer.h"
 #include "runtime/ice/IceComponents.h"
+#include "runtime/ice/LocalLocator.h"
 #include "scc/check/Validator.h"
 #include "scc/cli/Commands.h"
 #include "scc/cli/DistributedRun.h"
@@ -30,6 +32,10 @@ namespace fs = std::filesystem;
 using runtime::RunResult;
 
 namespace {
+
+bool deployedOptions(const RunOptions& options) {
+  return options.locator.has_value() || options.iceConfig.has_value();
+}
 
 int usageError(const std::string& message) {
   std::cerr << "scc run: " << message << '\n';
@@ -118,6 +124,25 @@ bool writeResult(const std::string& path, const RunResult& r, const std::string&
   return static_cast<bool>(out);
 }
 
+// The closure's groups as their offerers see them (name, Proxies, configuration for the
+// profile), for the names under which the simulated robot's components are served.
+std::vector<runtime::GroupRuntime> groupRuntimes(const resolve::Workspace& workspace,
+                                                 const std::vector<const model::Group*>& groups,
+                                                 const std::string& profile) {
+  std::vector<std::string> lineage = workspace.profiles().lineage(profile);
+  if (lineage.empty()) lineage = {profile};
+  std::vector<runtime::GroupRuntime> out;
+  for (const model::Group* g : groups) {
+    runtime::GroupRuntime r;
+    r.name = g->name;
+    for (const model::Proxy& p : g->proxies)
+      r.proxies.push_back(p.value);
+    r.properties = runtime::mergedProperties(*g, {lineage.rbegin(), lineage.rend()});
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 }  // namespace
 
 int runRun(const RunOptions& options) {
@@ -174,19 +199,43 @@ int runRun(const RunOptions& options) {
   // A simulated robot's components live in this process, so its groups do too (SimRun.h).
   std::unique_ptr<SimRun> sim = SimRun::start(options, error);
   if (!error.empty()) return usageError(error);
+  if (options.simOfferers) {
+    if (!sim) return usageError("--sim-offerers needs a simulated robot (--scene or --robot)");
+    if (options.singleProcess || deployedOptions(options))
+      return usageError(
+          "--sim-offerers starts the offerers itself; it does not go with --single-process, "
+          "--locator or --ice-config");
+  }
 
   // DynamicRemoteStates compile their targets on demand from the same workspace and plugins.
   runtime::StateLibrary library(session.workspace, build);
   // Every group but the top state's runs in its own offerer process, unless --single-process.
   std::unique_ptr<DistributedRun> distributed;
-  const bool deployed = options.locator.has_value() || options.iceConfig.has_value();
-  if (!options.singleProcess && !sim && (closure.size() > 1 || deployed)) {
+  // A simulated robot's groups run here too, unless --sim-offerers: then this process serves
+  // the robot's components over Ice (registered with the launcher's locator before the first
+  // offerer starts, as each offerer waits for its components).
+  const bool deployed = deployedOptions(options);
+  std::unique_ptr<wire::ComponentServer> simComponents;  // goes before the simulation
+  if (!options.singleProcess && (!sim || options.simOfferers) && (closure.size() > 1 || deployed)) {
     std::vector<std::string> others;
     for (const model::Group* g : closure) {
       if (g != &group) others.push_back(g->name);
     }
+    DistributedRun::BeforeOfferers serve;
+    if (sim) {
+      serve = [&](const std::shared_ptr<Ice::Communicator>& communicator,
+                  wire::LocalLocator& locator) {
+        simComponents = std::make_unique<wire::ComponentServer>(
+            communicator, *sim->components(),
+            wire::servedComponentNames(groupRuntimes(session.workspace, closure, build.profile)));
+        for (const auto& proxy : simComponents->proxies())
+          locator.addObject(proxy);
+        std::cout << "sim: components over Ice: " << scc::join(simComponents->served(), ", ")
+                  << '\n';
+      };
+    }
     distributed = DistributedRun::start(
-        options, {resolve::packageRootOf(options.groupFile).string()}, others, error);
+        options, {resolve::packageRootOf(options.groupFile).string()}, others, error, serve);
     if (!distributed) {
       if (options.locator || options.iceConfig)
         std::cerr << "scc run: cannot reach the deployed offerers: " << error << '\n';

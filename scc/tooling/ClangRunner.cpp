@@ -5,6 +5,7 @@
 #include <clang/Tooling/ArgumentsAdjusters.h>
 #include <clang/Tooling/CompilationDatabase.h>
 #include <clang/Tooling/Tooling.h>
+#include <llvm/Support/VirtualFileSystem.h>
 
 #include "scc/support/Files.h"
 
@@ -19,33 +20,30 @@ class FirstErrorConsumer : public clang::DiagnosticConsumer {
   void HandleDiagnostic(clang::DiagnosticsEngine::Level level,
                         const clang::Diagnostic& info) override {
     clang::DiagnosticConsumer::HandleDiagnostic(level, info);
-    if (level < clang::DiagnosticsEngine::Error || found) return;
-    found = true;
+    if (level < clang::DiagnosticsEngine::Error || failure) return;
+    failure.emplace();
     llvm::SmallString<128> text;
     info.FormatDiagnostic(text);
-    message = text.str().str();
+    failure->message = text.str().str();
     if (info.hasSourceManager() && info.getLocation().isValid()) {
       clang::PresumedLoc p = info.getSourceManager().getPresumedLoc(info.getLocation());
       if (p.isValid()) {
-        file = p.getFilename();
-        line = p.getLine();
-        column = p.getColumn();
+        failure->file = p.getFilename();
+        failure->line = p.getLine();
+        failure->column = p.getColumn();
       }
     }
   }
-  bool found = false;
-  std::string message, file;
-  unsigned line = 0, column = 0;
+  std::optional<ParseFailure> failure;
 };
 
 class Factory : public clang::tooling::FrontendActionFactory {
  public:
-  explicit Factory(const std::function<std::unique_ptr<clang::FrontendAction>()>& make)
-      : make_(make) {}
+  explicit Factory(const ActionMaker& make) : make_(make) {}
   std::unique_ptr<clang::FrontendAction> create() override { return make_(); }
 
  private:
-  const std::function<std::unique_ptr<clang::FrontendAction>()>& make_;
+  const ActionMaker& make_;
 };
 
 // Flags for a file the build's database does not know (a header, or no -p at all).
@@ -75,40 +73,68 @@ class FallbackDatabase : public clang::tooling::CompilationDatabase {
 
 }  // namespace
 
-bool runOnFiles(const RunSpec& spec,
-                const std::function<std::unique_ptr<clang::FrontendAction>()>& makeAction,
-                Rule rule, SourceManager& sources, DiagnosticEngine& diags) {
+FileParser::FileParser(const RunSpec& spec, std::vector<std::string> extraArgs)
+    : extraArgs_(std::move(extraArgs)) {
   std::unique_ptr<clang::tooling::CompilationDatabase> build;
   if (!spec.compileCommandsDir.empty()) {
     std::string error;
     build = clang::tooling::CompilationDatabase::autoDetectFromDirectory(
         spec.compileCommandsDir.string(), error);
   }
-  FallbackDatabase db(std::move(build), spec.compileArgs);
-  bool ok = true;
+  db_ = std::make_unique<FallbackDatabase>(std::move(build), spec.compileArgs);
+  extraArgs_.insert(extraArgs_.begin(),
+                    {"-resource-dir=" SCC_CLANG_RESOURCE_DIR, "-Wno-unknown-warning-option"});
+}
+
+FileParser::~FileParser() = default;
+
+llvm::IntrusiveRefCntPtr<clang::FileManager> newFileManager() {
+  return llvm::makeIntrusiveRefCnt<clang::FileManager>(clang::FileSystemOptions(),
+                                                       llvm::vfs::createPhysicalFileSystem());
+}
+
+std::optional<ParseFailure> FileParser::parse(const fs::path& file, const ActionMaker& make,
+                                              clang::FileManager* files) const {
   // One tool per file, so that each file's first error is its own.
-  for (const fs::path& file : spec.files) {
-    clang::tooling::ClangTool tool(db, {file.string()});
-    tool.appendArgumentsAdjuster(clang::tooling::getInsertArgumentAdjuster(
-        {"-resource-dir=" SCC_CLANG_RESOURCE_DIR, "-Wno-unknown-warning-option"},
-        clang::tooling::ArgumentInsertPosition::END));
-    FirstErrorConsumer errors;
-    tool.setDiagnosticConsumer(&errors);
-    Factory factory(makeAction);
-    int status = tool.run(&factory);
-    if (status == 0 && !errors.found) continue;
-    ok = false;
-    SourceLoc at{sources.addPath(file.string()), 0, 0, 0};
-    std::string why = errors.found ? errors.message : "Clang could not run on it";
-    if (errors.found && !errors.file.empty()) {
-      std::string error;
-      if (auto text = readFile(errors.file, error)) {
-        FileId id = sources.addFile(errors.file, std::move(*text));
-        at = SourceLoc{id, errors.line, errors.column, 0};
-      }
+  // A file system of its own: ClangTool moves its working directory to each command's folder,
+  // which on the real one would be the whole process's (and so every thread's).
+  clang::tooling::ClangTool tool(*db_, {file.string()},
+                                 std::make_shared<clang::PCHContainerOperations>(),
+                                 llvm::vfs::createPhysicalFileSystem(), files);
+  tool.appendArgumentsAdjuster(clang::tooling::getInsertArgumentAdjuster(
+      extraArgs_, clang::tooling::ArgumentInsertPosition::END));
+  FirstErrorConsumer errors;
+  tool.setDiagnosticConsumer(&errors);
+  Factory factory(make);
+  int status = tool.run(&factory);
+  if (errors.failure) return errors.failure;
+  if (status != 0) return ParseFailure{"Clang could not run on it", "", 0, 0};
+  return std::nullopt;
+}
+
+void reportFailure(const fs::path& file, const ParseFailure& failure, Rule rule,
+                   SourceManager& sources, DiagnosticEngine& diags) {
+  SourceLoc at{sources.addPath(file.string()), 0, 0, 0};
+  if (!failure.file.empty()) {
+    std::string error;
+    if (auto text = readFile(failure.file, error)) {
+      FileId id = sources.addFile(failure.file, std::move(*text));
+      at = SourceLoc{id, failure.line, failure.column, 0};
     }
-    diags.report(rule, at, "the code does not compile: " + why)
-        .note(SourceLoc{sources.addPath(file.string()), 0, 0, 0}, "while parsing this file");
+  }
+  diags.report(rule, at, "the code does not compile: " + failure.message)
+      .note(SourceLoc{sources.addPath(file.string()), 0, 0, 0}, "while parsing this file");
+}
+
+bool runOnFiles(const RunSpec& spec, const ActionMaker& makeAction, Rule rule,
+                SourceManager& sources, DiagnosticEngine& diags) {
+  FileParser parser(spec, {});
+  bool ok = true;
+  for (const fs::path& file : spec.files) {
+    if (auto failure = parser.parse(file, makeAction, nullptr)) {
+      ok = false;
+      reportFailure(file, *failure, rule, sources, diags);
+    }
   }
   return ok;
 }

@@ -11,6 +11,8 @@
 #include <clang/Tooling/Refactoring/RecursiveSymbolVisitor.h>
 
 #include <filesystem>
+#include <map>
+#include <vector>
 
 namespace scc::tooling {
 namespace {
@@ -42,14 +44,29 @@ class Editor {
   }
 
   // The real path and offset of a file location, or "" when it is not a file to rewrite.
-  std::pair<std::string, unsigned> place(clang::SourceLocation loc) const {
+  std::pair<std::string, unsigned> place(clang::SourceLocation loc) {
     auto [fid, offset] = sm_.getDecomposedLoc(loc);
+    const std::string& path = pathOf(fid);
+    if (path.empty()) return {"", 0};
+    return {path, offset};
+  }
+
+  // The real path of a file to rewrite, or "" (remembered: a file is asked for often).
+  const std::string& pathOf(clang::FileID fid) {
+    auto [it, added] = paths_.try_emplace(fid.getHashValue());
+    if (!added) return it->second;
     auto entry = sm_.getFileEntryRefForID(fid);
-    if (!entry) return {"", 0};
+    if (!entry) return it->second;
     std::error_code ec;
     std::string path = std::filesystem::weakly_canonical(entry->getName().str(), ec).string();
-    if (!result_.files.contains(path)) return {"", 0};
-    return {path, offset};
+    if (result_.files->contains(path)) it->second = std::move(path);
+    return it->second;
+  }
+
+  // Whether a declaration beginning at `loc` is written in a file to rewrite.
+  bool inFileToRewrite(clang::SourceLocation loc) {
+    if (loc.isInvalid()) return false;
+    return !pathOf(sm_.getFileID(sm_.getExpansionLoc(loc))).empty();
   }
 
   [[nodiscard]] const clang::SourceManager& sourceManager() const { return sm_; }
@@ -57,6 +74,7 @@ class Editor {
  private:
   const clang::SourceManager& sm_;
   RenameResult& result_;
+  std::map<unsigned, std::string> paths_;  // by FileID
 };
 
 bool isTopLevel(const clang::NamespaceDecl* ns) {
@@ -169,10 +187,18 @@ class ExtraFinder : public am::MatchFinder::MatchCallback {
   Editor& editor_;
 };
 
+// #include paths to change, and which files to rewrite the parse entered.
 class IncludeFinder : public clang::PPCallbacks {
  public:
   IncludeFinder(const RenameRules& rules, const clang::SourceManager& sm, RenameResult& result)
-      : rules_(rules), editor_(sm, result) {}
+      : rules_(rules), sm_(sm), result_(result), editor_(sm, result) {}
+
+  void FileChanged(clang::SourceLocation loc, FileChangeReason reason,
+                   clang::SrcMgr::CharacteristicKind, clang::FileID) override {
+    if (reason != EnterFile || loc.isInvalid()) return;
+    const std::string& path = editor_.pathOf(sm_.getFileID(loc));
+    if (!path.empty()) result_.entered.insert(path);
+  }
 
   void InclusionDirective(clang::SourceLocation, const clang::Token&, llvm::StringRef fileName,
                           bool, clang::CharSourceRange range, clang::OptionalFileEntryRef,
@@ -184,6 +210,8 @@ class IncludeFinder : public clang::PPCallbacks {
 
  private:
   const RenameRules& rules_;
+  const clang::SourceManager& sm_;
+  RenameResult& result_;
   Editor editor_;
 };
 
@@ -192,7 +220,22 @@ class Consumer : public clang::ASTConsumer {
   Consumer(const RenameRules& rules, std::unique_ptr<Editor> editor)
       : rules_(rules), editor_(std::move(editor)) {}
 
+  // Bodies of functions outside the files to rewrite (generated headers) cannot hold an
+  // edit; Clang still parses those it may need (constexpr, deduced return types).
+  bool shouldSkipFunctionBody(clang::Decl* d) override {
+    return !editor_->inFileToRewrite(d->getLocation());
+  }
+
+  bool HandleTopLevelDecl(clang::DeclGroupRef group) override {
+    for (clang::Decl* d : group) {
+      if (editor_->inFileToRewrite(d->getBeginLoc())) scope_.push_back(d);
+    }
+    return true;
+  }
+
   void HandleTranslationUnit(clang::ASTContext& context) override {
+    // Both traversals below visit only these declarations (and what is inside them).
+    context.setTraversalScope(scope_);
     SymbolFinder symbols(context, rules_, *editor_);
     symbols.TraverseDecl(context.getTranslationUnitDecl());
     am::MatchFinder finder;
@@ -204,11 +247,18 @@ class Consumer : public clang::ASTConsumer {
  private:
   const RenameRules& rules_;
   std::unique_ptr<Editor> editor_;
+  std::vector<clang::Decl*> scope_;  // the top-level declarations written in files to rewrite
 };
 
 class RenameAction : public clang::ASTFrontendAction {
  public:
   RenameAction(const RenameRules& rules, RenameResult& result) : rules_(rules), result_(result) {}
+
+  // Lets the Consumer choose which function bodies to skip.
+  bool BeginInvocation(clang::CompilerInstance& ci) override {
+    ci.getFrontendOpts().SkipFunctionBodies = true;
+    return true;
+  }
 
   std::unique_ptr<clang::ASTConsumer> CreateASTConsumer(clang::CompilerInstance& ci,
                                                         llvm::StringRef) override {

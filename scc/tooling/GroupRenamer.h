@@ -4,6 +4,8 @@
 // that begin with the group's name, using-directives and namespace aliases, the namespace's
 // closing comment, #include paths, and string literals that are exactly such a name. Each
 // becomes an edit of the token's spelling; text that merely contains a name is not touched.
+// Only the declarations written in `files` are visited, not the headers they include (the
+// runtime, the standard library, Eigen), which cannot hold an edit.
 #include <clang/Frontend/FrontendAction.h>
 
 #include <map>
@@ -24,8 +26,9 @@ struct Edit {
 };
 
 struct RenameResult {
-  std::set<std::string> files;                  // only edits in these (real paths) are kept
-  std::map<std::string, std::set<Edit>> edits;  // by real path
+  std::shared_ptr<const std::set<std::string>> files;  // only edits in these (real paths) are kept
+  std::map<std::string, std::set<Edit>> edits;         // by real path
+  std::set<std::string> entered;  // the files of `files` that the parse read (a .cpp's headers)
   std::set<std::tuple<std::string, unsigned, std::string>> inMacros;  // path, offset, name
 };
 

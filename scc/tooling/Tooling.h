@@ -26,6 +26,14 @@ struct RewriteJob {
   std::map<std::string, std::string> renamedFiles;  // file names in the group folder: old -> new
 };
 
+// How Tooling::rewrite goes about it (speed only: the edits are the same).
+struct RewriteOptions {
+  unsigned threads = 1;                    // files parsed at once
+  std::vector<std::string> sharedHeaders;  // every file includes them (<runtime/GeneratedState.h>)
+  std::vector<std::string> sharedArgs;     // -std=... -I... that find them
+  std::filesystem::path scratchDir;        // where their precompiled header goes
+};
+
 struct LintState {
   std::string name;  // the state (= its user class)
   std::vector<std::string> inputs, outputs, locals;
@@ -44,9 +52,10 @@ struct LintJob {
 class Tooling {
  public:
   virtual ~Tooling() = default;
-  // The rewritten text of every file of job.files (unchanged text for a file without names
-  // to change), or an empty map when the code could not be parsed (reported as SCC3006).
-  virtual std::map<std::filesystem::path, std::string> rewrite(const RewriteJob& job,
+  // The rewritten text of every file of the jobs' files (unchanged text for a file without
+  // names to change); a job whose code could not be parsed (reported as SCC3006) has none.
+  virtual std::map<std::filesystem::path, std::string> rewrite(const std::vector<RewriteJob>& jobs,
+                                                               const RewriteOptions& options,
                                                                SourceManager& sources,
                                                                DiagnosticEngine& diags) = 0;
   // Reports SCC40xx warnings for the user code of one group.

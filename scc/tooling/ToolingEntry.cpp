@@ -5,6 +5,7 @@
 #include "scc/tooling/ClangRunner.h"
 #include "scc/tooling/GroupRenamer.h"
 #include "scc/tooling/LintChecks.h"
+#include "scc/tooling/RewriteRun.h"
 #include "scc/tooling/Tooling.h"
 
 namespace scc::tooling {
@@ -19,34 +20,15 @@ std::string realPath(const fs::path& p) {
 
 class ToolingImpl : public Tooling {
  public:
-  std::map<fs::path, std::string> rewrite(const RewriteJob& job, SourceManager& sources,
+  std::map<fs::path, std::string> rewrite(const std::vector<RewriteJob>& jobs,
+                                          const RewriteOptions& options, SourceManager& sources,
                                           DiagnosticEngine& diags) override {
-    RenameRules rules(job.renames, job.renamedFiles);
-    RenameResult result;
-    for (const fs::path& f : job.files)
-      result.files.insert(realPath(f));
-    RunSpec spec{job.files, job.compileArgs, {}};
-    if (!runOnFiles(
-            spec, [&] { return makeRenameAction(rules, result); }, Rule::CloneCodeUnparsable,
-            sources, diags)) {
-      return {};
-    }
-    reportMacroNames(result, sources, diags);
+    std::vector<JobEdits> found = findEdits(jobs, options);
     std::map<fs::path, std::string> out;
-    for (const fs::path& f : job.files) {
-      std::string error;
-      auto text = readFile(f, error);
-      if (!text) {
-        diags.report(Rule::IoUnreadable, SourceLoc{sources.addPath(f.string()), 0, 0, 0}, error);
-        return {};
-      }
-      auto edited = applyEdits(*text, result.edits[realPath(f)], f);
-      if (!edited) {
-        diags.report(Rule::CloneCodeUnparsable, SourceLoc{sources.addPath(f.string()), 0, 0, 0},
-                     "the names to change overlap: " + llvm::toString(edited.takeError()));
-        return {};
-      }
-      out[f] = std::move(*edited);
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      for (const auto& [index, failure] : found[j].failures)
+        reportFailure(jobs[j].files[index], failure, Rule::CloneCodeUnparsable, sources, diags);
+      if (found[j].failures.empty()) apply(jobs[j], found[j].result, sources, diags, out);
     }
     return out;
   }
@@ -56,6 +38,34 @@ class ToolingImpl : public Tooling {
   }
 
  private:
+  // Adds the rewritten text of each of the job's files to `out`, or none if one fails.
+  static void apply(const RewriteJob& job, const RenameResult& result, SourceManager& sources,
+                    DiagnosticEngine& diags, std::map<fs::path, std::string>& out) {
+    reportMacroNames(result, sources, diags);
+    std::map<fs::path, std::string> texts;
+    for (const fs::path& f : job.files) {
+      std::string error;
+      auto text = readFile(f, error);
+      if (!text) {
+        diags.report(Rule::IoUnreadable, SourceLoc{sources.addPath(f.string()), 0, 0, 0}, error);
+        return;
+      }
+      auto it = result.edits.find(realPath(f));
+      if (it == result.edits.end()) {
+        texts[f] = std::move(*text);
+        continue;
+      }
+      auto edited = applyEdits(*text, it->second, f);
+      if (!edited) {
+        diags.report(Rule::CloneCodeUnparsable, SourceLoc{sources.addPath(f.string()), 0, 0, 0},
+                     "the names to change overlap: " + llvm::toString(edited.takeError()));
+        return;
+      }
+      texts[f] = std::move(*edited);
+    }
+    out.merge(texts);
+  }
+
   static llvm::Expected<std::string> applyEdits(const std::string& text,
                                                 const std::set<Edit>& edits, const fs::path& file) {
     clang::tooling::Replacements replacements;

@@ -73,6 +73,31 @@ std::vector<SceneBox> readBoxes(const nlohmann::json& list, const std::string& w
   return out;
 }
 
+std::vector<ScenePush> readPushes(const nlohmann::json& list, const std::string& where) {
+  if (!list.is_array()) fail(where, "expected an array");
+  std::vector<ScenePush> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = where + "[" + std::to_string(i) + "]";
+    const auto& p = list[i];
+    if (!p.is_object()) fail(at, "expected an object");
+    allowOnly(p, {"body", "force", "from", "until"}, at);
+    ScenePush push;
+    if (!p.contains("body") || !p["body"].is_string() || p["body"].get<std::string>().empty())
+      fail(at, "needs a \"body\": a robot link or a box");
+    push.body = p["body"].get<std::string>();
+    if (!p.contains("force")) fail(at, "needs a \"force\" [x, y, z] in N");
+    push.force = vector3(p["force"], at + ".force");
+    for (const char* key : {"from", "until"})
+      if (!p.contains(key) || !p[key].is_number() || p[key].get<double>() < 0)
+        fail(at, std::string("needs \"") + key + "\": a simulated time >= 0 (s)");
+    push.from = p["from"].get<double>();
+    push.until = p["until"].get<double>();
+    if (push.until <= push.from) fail(at, "\"until\" must be later than \"from\"");
+    out.push_back(push);
+  }
+  return out;
+}
+
 }  // namespace
 
 Scene Scene::robotOnly(const std::filesystem::path& urdf) {
@@ -95,8 +120,9 @@ Expected<Scene> Scene::load(const std::filesystem::path& file) {
       fail(name, e.what());  // nlohmann names the line and column
     }
     if (!j.is_object()) fail(name, "expected a JSON object");
-    allowOnly(j, {"comment", "robot", "basePose", "initialJoints", "tables", "boxes", "seed"},
-              name);
+    allowOnly(
+        j, {"comment", "robot", "basePose", "initialJoints", "tables", "boxes", "seed", "pushes"},
+        name);
     Scene s;
     s.file = file;
     if (!j.contains("robot") || !j["robot"].is_string())
@@ -113,6 +139,7 @@ Expected<Scene> Scene::load(const std::filesystem::path& file) {
     }
     if (j.contains("tables")) s.tables = readBoxes(j["tables"], name + ": tables", false);
     if (j.contains("boxes")) s.boxes = readBoxes(j["boxes"], name + ": boxes", true);
+    if (j.contains("pushes")) s.pushes = readPushes(j["pushes"], name + ": pushes");
     if (j.contains("seed")) {
       if (!j["seed"].is_number_unsigned()) fail(name + ": seed", "expected a non-negative integer");
       s.seed = j["seed"].get<std::uint32_t>();

@@ -33,6 +33,7 @@ Expected<std::unique_ptr<SimSession>> SimSession::open(const Scene& scene, doubl
     for (const SceneBox& b : scene.boxes)
       s->world_->addBox(b.name, b.size, b.mass, b.pose);
     s->world_->step();  // the objects exist from here on, so the observers can declare them
+    s->pushes_ = std::make_unique<PushScript>(*s->world_, scene.pushes);
     const Snapshot first = s->world_->snapshot();
     for (std::size_t i = 0; i < first.layout->objects.size(); ++i)
       if (!first.layout->objectIsStatic[i])
@@ -133,6 +134,11 @@ std::string SimSession::stateReport() const {
         << ") mm, yaw " << fixed(s.platform.yaw, 3) << " rad\n";
   for (std::size_t i = 0; i < s.layout->joints.size(); ++i)
     out << "sim: joint " << s.layout->joints[i] << " = " << fixed(s.jointAngles[i], 3) << '\n';
+  for (const auto& [name, tcp] : world_->robot()->tcps()) {
+    const Eigen::Matrix4f p = s.linkPoses[std::size_t(tcp.link)] * tcp.offset.matrix();
+    out << "sim: tcp " << name << " at (" << fixed(p(0, 3), 1) << ", " << fixed(p(1, 3), 1) << ", "
+        << fixed(p(2, 3), 1) << ") mm\n";
+  }
   for (std::size_t i = 0; i < s.layout->objects.size(); ++i) {
     if (s.layout->objectIsStatic[i]) continue;
     const Eigen::Matrix4f& p = s.objectPoses[i];

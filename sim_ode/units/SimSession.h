@@ -13,6 +13,7 @@
 #include "runtime/observers/ConditionHandler.h"
 #include "sim_ode/Simulation.h"
 #include "sim_ode/World.h"
+#include "sim_ode/units/PushScript.h"
 #include "sim_ode/units/Scene.h"
 #include "sim_ode/units/SimForceTorqueObserver.h"
 #include "sim_ode/units/SimHandUnit.h"
@@ -50,7 +51,8 @@ class SimSession : public runtime::ComponentDirectory {
 
   // One line for the user: the robot, its joints and the objects.
   [[nodiscard]] std::string summary() const;
-  // The robot's joints and the objects' positions now, one per line, for the end of a run.
+  // The robot's joints, its TCPs' positions and the objects' positions now, one per line, for
+  // the end of a run.
   [[nodiscard]] std::string stateReport() const;
 
  private:
@@ -60,6 +62,7 @@ class SimSession : public runtime::ComponentDirectory {
   std::vector<std::string>
       held_;  // per hand, for logGrasps  // movable objects, after the first step
   std::unique_ptr<World> world_;
+  std::unique_ptr<PushScript> pushes_;  // the scene's scripted pushes
   std::unique_ptr<Simulation> simulation_;
   // Declared after the world: destroyed first, so the observers' step callbacks go before it.
   std::unique_ptr<runtime::ConditionHandler> conditions_;

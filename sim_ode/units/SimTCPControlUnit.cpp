@@ -76,6 +76,12 @@ void SimTCPControlUnit::setTCPVelocity(const std::string& name, const Eigen::Vec
   c.velocity << linear, angular;
   std::lock_guard lock(mutex_);
   c.sequence = ++sequence_;
+  // A new velocity for a chain already under velocity control keeps its joint reference:
+  // re-anchoring it on the measured joints at every command (a servo loop sends one every few
+  // ms) would let the arm sink under gravity by the position controllers' lag, command by command.
+  if (const auto it = active_.find(name);
+      it != active_.end() && it->second.kind == Command::Kind::Velocity)
+    c.reference = std::move(it->second.reference);
   active_[name] = c;
 }
 

@@ -27,6 +27,22 @@ scc_warnings(scc_ice_tests)
 add_dependencies(scc_ice_tests scc scc-offerer IceTestPlugin)
 gtest_discover_tests(scc_ice_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ice TIMEOUT 120)
 
+# The robot components over Ice against a simulated robot's (needs sim_ode/): each unit and
+# observer driven through its Ice adapter, and a group in an offerer using a simulation that runs
+# in scc run (--sim-offerers).
+if(SCC_WITH_SIM)
+  add_executable(scc_ice_sim_tests IceUnitsTest.cpp SimOverIceTest.cpp)
+  target_link_libraries(scc_ice_sim_tests PRIVATE scc_runtime_ice scc_sim_units GTest::gtest_main GTest::gmock)
+  target_compile_definitions(scc_ice_sim_tests PRIVATE SCC_ICE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                       SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+                                                       SCC_BINARY="$<TARGET_FILE:scc>"
+                                                       SCC_OFFERER="$<TARGET_FILE:scc-offerer>"
+                                                       SCC_ICE_TEST_PLUGIN="$<TARGET_FILE:IceTestPlugin>")
+  scc_warnings(scc_ice_sim_tests)
+  add_dependencies(scc_ice_sim_tests scc scc-offerer IceTestPlugin)
+  gtest_discover_tests(scc_ice_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ice TIMEOUT 120)
+endif()
+
 # The scripts drive the real scc run; they record every offerer's PID through SCC_OFFERER.
 add_test(NAME ice.crash-test-200
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/crash-test.sh $<TARGET_FILE:scc> $<TARGET_FILE:scc-offerer>

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "OfferersFixture.h"
+#include "SccRunProcess.h"
 #include "runtime/components/KinematicUnit.h"
 #include "runtime/ice/IceComponents.h"
 
@@ -23,6 +24,8 @@ namespace scc {
 namespace {
 
 using namespace std::chrono_literals;
+using test::slurp;
+using test::spawnSccRun;
 using ::testing::HasSubstr;
 
 class FakeKinematicUnit : public components::KinematicUnit {
@@ -35,13 +38,6 @@ class FakeKinematicUnit : public components::KinematicUnit {
   void setJointVelocities(const std::map<std::string, float>&) override {}
   void setJointTorques(const std::map<std::string, float>&) override {}
 };
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The offerers' standard error (they inherit ours) goes to a file while this lives.
 class StderrToFile {
@@ -165,24 +161,6 @@ TEST(IceComponents, GroupStartsWhenItsComponentIsUpWaitsWhileItIsGoneAndResumes)
   launcher.stopAll();
   EXPECT_NE(kill(pid, 0), 0) << "offerer " << pid << " is still there";
   EXPECT_EQ(launcher.restarts(), 0) << slurp(log);
-}
-
-// Runs `scc run ARGS...` with its standard output and error in `log`; returns its PID.
-pid_t spawnSccRun(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> argv = {SCC_BINARY, "run"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> raw;
-  for (std::string& a : argv)
-    raw.push_back(a.data());
-  raw.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, raw[0], &actions, nullptr, raw.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
 }
 
 // The top state's group runs in scc run itself: it too starts only once the components its

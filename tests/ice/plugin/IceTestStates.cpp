@@ -1,13 +1,19 @@
 // The C++ of the test group IceRemoteGroup (tests/ice/data): states whose effects a test in
 // another process can see. Hold leaves files next to its `marker` input, because the test that
 // checks its onBreak ran is not in the offerer's process (and may have killed its caller).
+#include <unistd.h>
+
+#include <chrono>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "runtime/Plugin.h"
 #include "runtime/StatechartContext.h"
 #include "runtime/UserState.h"
+#include "runtime/components/HandUnit.h"
 #include "runtime/components/KinematicUnit.h"
+#include "runtime/components/KinematicUnitObserver.h"
 
 namespace IceRemoteGroup {
 
@@ -59,10 +65,54 @@ class CountJoints : public scc::runtime::UserState {
 
 }  // namespace IceComponentGroup
 
+namespace IceSimHandGroup {
+
+// Opens the hand, then closes it, and reads the finger's jointangles datafield after each: a
+// group that uses a unit and an observer of a simulated robot in another process (the test
+// compares with the simulation's own report and checks `pid` is not the simulation's).
+class OpenCloseAndRead : public scc::runtime::UserState {
+ public:
+  void run() override {
+    auto hand = getContext().getComponent<scc::components::HandUnit>("RobotAPIInterfaces.handUnit");
+    auto observer = getContext().getComponent<scc::components::KinematicUnitObserver>(
+        "RobotAPIInterfaces.kinematicUnitObserver");
+    const auto name = getInput<std::string>("hand");
+    hand->open(name);
+    if (!settled([&] { return hand->isOpen(name); })) return fail("the hand did not open");
+    setOutput("opened", finger(*observer));
+    hand->close(name);
+    if (!settled([&] { return hand->isClosed(name); })) return fail("the hand did not close");
+    setOutput("closed", finger(*observer));
+    setOutput("pid", static_cast<int>(getpid()));
+    sendEvent("Done");
+  }
+
+ private:
+  // Polls the unit until `done` (the fingers settle in simulated time, at any --sim-speed).
+  template <typename F>
+  bool settled(F done) const {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (!done()) {
+      if (isRunningTaskStopped() || std::chrono::steady_clock::now() > until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return true;
+  }
+  float finger(const scc::components::KinematicUnitObserver& observer) const {
+    auto v = observer.getDatafield("jointangles", getInput<std::string>("finger"));
+    if (!v || !v->get<float>())
+      throw std::runtime_error("no float datafield jointangles." + getInput<std::string>("finger"));
+    return *v->get<float>();
+  }
+};
+
+}  // namespace IceSimHandGroup
+
 SCC_STATECHART_PLUGIN(registry) {
   registry.add<IceRemoteGroup::Echo>("IceRemoteGroup", "Echo");
   registry.add<IceRemoteGroup::Hold>("IceRemoteGroup", "Hold");
   registry.add<IceComponentGroup::CountJoints>("IceComponentGroup", "CountJoints");
+  registry.add<IceSimHandGroup::OpenCloseAndRead>("IceSimHandGroup", "OpenCloseAndRead");
   for (int k = 1; k <= 8; ++k)
     registry.add<IceRemoteGroup::Tally>("IceRemoteGroup", "Tally" + std::to_string(k));
 }

@@ -11,6 +11,16 @@ namespace TCPControlGroup {
 
 namespace {
 constexpr int kSettleMs = 200, kTareSamples = 20;
+constexpr float kSmoothing = 0.1f;  // per 2 ms cycle: a low-pass of about 20 ms on the force
+
+// One control cycle: 2 ms of statechart (simulated) time, so that the compliance is the same at
+// any --sim-speed (a wall-time sleep at --sim-speed max would leave one command on for many
+// simulation steps, a delay that makes the force feedback loop ring).
+void cycle(const scc::runtime::UserState& state) {
+  const scc::runtime::Deadline next{std::chrono::milliseconds(2)};
+  while (!next.passed() && !state.isRunningTaskStopped())
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+}
 }  // namespace
 
 void ZeroForce::onEnter() {
@@ -45,10 +55,13 @@ void ZeroForce::run() {
   bool calm = false;  // the force is below the threshold, since `held` was set
   Deadline held{std::chrono::milliseconds(0)};
   float magnitude = 0;
+  Eigen::Vector3f external = Eigen::Vector3f::Zero();
   while (!isRunningTaskStopped()) {
-    // The sensor frame is the hand's: turn the reading into the global frame of the TCP.
+    // The sensor frame is the hand's: turn the reading into the global frame of the TCP. The
+    // reading is smoothed: single-step spikes of the simulated sensor would otherwise keep
+    // resetting the hold and make the hand twitch.
     const Eigen::Matrix3f toGlobal = unit->tcpPose(chain).topLeftCorner<3, 3>();
-    const Eigen::Vector3f external = toGlobal * sensor->force(name) - tare_;
+    external += kSmoothing * (toGlobal * sensor->force(name) - tare_ - external);
     magnitude = external.norm();
     if (magnitude < in.getthreshold()) {
       unit->setTCPVelocity(chain, Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero());
@@ -60,9 +73,10 @@ void ZeroForce::run() {
       }
     } else {
       calm = false;
-      // The sensor reads what the hand exerts on it: a push on the hand reads against the push,
-      // so yielding means moving against the reading.
-      unit->setTCPVelocity(chain, -in.getgain() * external, Eigen::Vector3f::Zero());
+      // The sensor reads what the hand exerts on it; the arm holds the hand, so a push on the
+      // hand adds to the reading along the push (a hand pressed onto a table reads less weight):
+      // yielding means moving along the change of the reading.
+      unit->setTCPVelocity(chain, in.getgain() * external, Eigen::Vector3f::Zero());
     }
     if (deadline.passed()) {
       std::ostringstream why;
@@ -71,7 +85,7 @@ void ZeroForce::run() {
       fail(why.str());
       return;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    cycle(*this);
   }
 }
 

@@ -1,0 +1,258 @@
+<?xml version="1.0" encoding="utf-8"?>
+<State version="1.2" name="GraspObject" uuid="5C0B0101-0000-4000-8000-000000000101" width="1500" height="600" type="Normal State">
+	<InputParameters>
+		<Parameter name="approach" type="::armarx::Vector3Base" docType="Vector3" optional="no">
+			<Description>Pre-grasp / pre-place TCP position relative to the grasp / place one (mm, global frame)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::Vector3Base","value":{"x":0,"y":0,"z":100}}}' docValue="(0, 0, 100)"/>
+		</Parameter>
+		<Parameter name="chain" type="::armarx::StringVariantData" docType="string" optional="no">
+			<Description>The kinematic chain whose TCP moves (robot side file)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"HipLeftArm"}}' docValue="HipLeftArm"/>
+			<DefaultValue profile="YouBotSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"Arm"}}' docValue="Arm"/>
+		</Parameter>
+		<Parameter name="graspOffset" type="::armarx::Vector3Base" docType="Vector3" optional="no">
+			<Description>TCP position relative to the object's centre when grasped (mm, global frame)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::Vector3Base","value":{"x":0,"y":0,"z":20}}}' docValue="(0, 0, 20)"/>
+			<DefaultValue profile="YouBotSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::Vector3Base","value":{"x":0,"y":0,"z":0}}}' docValue="(0, 0, 0)"/>
+		</Parameter>
+		<Parameter name="hand" type="::armarx::StringVariantData" docType="string" optional="no">
+			<Description>The hand on that chain</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"LeftHand"}}' docValue="LeftHand"/>
+			<DefaultValue profile="YouBotSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"Gripper"}}' docValue="Gripper"/>
+		</Parameter>
+		<Parameter name="object" type="::armarx::StringVariantData" docType="string" optional="no">
+			<Description>The object to grasp: its pose comes from ObjectMemory</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"cube"}}' docValue="cube"/>
+		</Parameter>
+		<Parameter name="orientation" type="::armarx::BoolVariantData" docType="bool" optional="no">
+			<Description>Also control the TCP's orientation roll/pitch/yaw (false for arms with fewer than 6 joints)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::BoolVariantData","value":true}}' docValue="true"/>
+			<DefaultValue profile="YouBotSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::BoolVariantData","value":false}}' docValue="false"/>
+		</Parameter>
+		<Parameter name="pitch" type="::armarx::FloatVariantData" docType="float" optional="no">
+			<Description>TCP orientation while grasping, global frame (rad); -1.5708: the hand points forward (side grasp)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":-1.5708}}' docValue="-1.5708"/>
+			<DefaultValue profile="YouBotSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":0.0}}' docValue="0.0"/>
+		</Parameter>
+		<Parameter name="roll" type="::armarx::FloatVariantData" docType="float" optional="no">
+			<Description>TCP orientation while grasping, global frame (rad)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":0.0}}' docValue="0.0"/>
+		</Parameter>
+		<Parameter name="timeoutMs" type="::armarx::IntVariantData" docType="int" optional="no">
+			<Description>Failure when a motion (or the hand) is not done after this long (simulated time)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::IntVariantData","value":10000}}' docValue="10000"/>
+		</Parameter>
+		<Parameter name="tolerance" type="::armarx::FloatVariantData" docType="float" optional="no">
+			<Description>How close the TCP must get to each pose (mm)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":5.0}}' docValue="5.0"/>
+		</Parameter>
+		<Parameter name="yaw" type="::armarx::FloatVariantData" docType="float" optional="no">
+			<Description>TCP orientation while grasping, global frame (rad)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":0.0}}' docValue="0.0"/>
+		</Parameter>
+	</InputParameters>
+	<OutputParameters>
+		<Parameter name="heldObject" type="::armarx::StringVariantData" docType="string" optional="no">
+			<Description>The object the hand holds (the hand unit's word, not the chart's)</Description>
+		</Parameter>
+	</OutputParameters>
+	<LocalParameters>
+		<Parameter name="atX" type="::armarx::FloatVariantData" docType="float" optional="no">
+			<Description>A TCP waypoint (mm, global)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":0.0}}' docValue="0.0"/>
+		</Parameter>
+		<Parameter name="atY" type="::armarx::FloatVariantData" docType="float" optional="no">
+			<Description>A TCP waypoint (mm, global)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":0.0}}' docValue="0.0"/>
+		</Parameter>
+		<Parameter name="atZ" type="::armarx::FloatVariantData" docType="float" optional="no">
+			<Description>A TCP waypoint (mm, global)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":0.0}}' docValue="0.0"/>
+		</Parameter>
+		<Parameter name="heldObject" type="::armarx::StringVariantData" docType="string" optional="no">
+			<Description>From CloseHand</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":""}}' docValue=""/>
+		</Parameter>
+		<Parameter name="preX" type="::armarx::FloatVariantData" docType="float" optional="no">
+			<Description>A TCP waypoint (mm, global)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":0.0}}' docValue="0.0"/>
+		</Parameter>
+		<Parameter name="preY" type="::armarx::FloatVariantData" docType="float" optional="no">
+			<Description>A TCP waypoint (mm, global)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":0.0}}' docValue="0.0"/>
+		</Parameter>
+		<Parameter name="preZ" type="::armarx::FloatVariantData" docType="float" optional="no">
+			<Description>A TCP waypoint (mm, global)</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":0.0}}' docValue="0.0"/>
+		</Parameter>
+		<Parameter name="requireObject" type="::armarx::BoolVariantData" docType="bool" optional="no">
+			<Description>CloseHand on nothing is a Failure</Description>
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::BoolVariantData","value":true}}' docValue="true"/>
+		</Parameter>
+	</LocalParameters>
+	<Substates>
+		<LocalState name="Locate" refuuid="5C0B0004-0000-4000-8000-0000000000A4" left="100" top="200" boundingSquareSize="120"/>
+		<LocalState name="Waypoints" refuuid="5C0B0103-0000-4000-8000-000000000103" left="260" top="200" boundingSquareSize="120"/>
+		<RemoteState name="Open" refuuid="5C0B0002-0000-4000-8000-0000000000A2" proxyName="HandGroupRemoteStateOfferer" left="420" top="200" boundingSquareSize="120"/>
+		<RemoteState name="PreGrasp" refuuid="5C0B0008-0000-4000-8000-0000000000A8" proxyName="TCPControlGroupRemoteStateOfferer" left="580" top="200" boundingSquareSize="120"/>
+		<RemoteState name="Grasp" refuuid="5C0B0008-0000-4000-8000-0000000000A8" proxyName="TCPControlGroupRemoteStateOfferer" left="740" top="200" boundingSquareSize="120"/>
+		<RemoteState name="Close" refuuid="5C0B0003-0000-4000-8000-0000000000A3" proxyName="HandGroupRemoteStateOfferer" left="900" top="200" boundingSquareSize="120"/>
+		<LocalState name="CheckHeld" refuuid="5C0B0105-0000-4000-8000-000000000105" left="1000" top="200" boundingSquareSize="120"/>
+		<RemoteState name="Lift" refuuid="5C0B0008-0000-4000-8000-0000000000A8" proxyName="TCPControlGroupRemoteStateOfferer" left="1100" top="200" boundingSquareSize="120"/>
+		<EndState name="Success" event="Success" left="1300" top="200" boundingSquareSize="100"/>
+		<EndState name="Failure" event="Failure" left="1300" top="400" boundingSquareSize="100"/>
+	</Substates>
+	<Events>
+		<Event name="Success">
+			<Description>The skill did what it was asked</Description>
+		</Event>
+		<Event name="Failure">
+			<Description>It could not (the event's reason says why)</Description>
+		</Event>
+	</Events>
+	<StartState substateName="Locate">
+		<ParameterMappings>
+			<ParameterMapping sourceType="Parent" from="object" to="object"/>
+		</ParameterMappings>
+	</StartState>
+	<Transitions>
+		<Transition from="Locate" to="Waypoints" eventName="Success">
+			<ParameterMappings>
+				<ParameterMapping sourceType="Parent" from="approach" to="approach"/>
+				<ParameterMapping sourceType="Parent" from="graspOffset" to="offset"/>
+				<ParameterMapping sourceType="Output" from="position" to="position"/>
+			</ParameterMappings>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="Waypoints" to="Open" eventName="Success">
+			<ParameterMappings>
+				<ParameterMapping sourceType="Parent" from="hand" to="hand"/>
+				<ParameterMapping sourceType="Parent" from="timeoutMs" to="timeoutMs"/>
+			</ParameterMappings>
+			<ParameterMappingsToParentsLocal>
+				<ParameterMapping sourceType="Output" from="preX" to="preX"/>
+				<ParameterMapping sourceType="Output" from="preY" to="preY"/>
+				<ParameterMapping sourceType="Output" from="preZ" to="preZ"/>
+				<ParameterMapping sourceType="Output" from="atX" to="atX"/>
+				<ParameterMapping sourceType="Output" from="atY" to="atY"/>
+				<ParameterMapping sourceType="Output" from="atZ" to="atZ"/>
+			</ParameterMappingsToParentsLocal>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="Open" to="PreGrasp" eventName="Success">
+			<ParameterMappings>
+				<ParameterMapping sourceType="Parent" from="chain" to="chain"/>
+				<ParameterMapping sourceType="Parent" from="orientation" to="orientation"/>
+				<ParameterMapping sourceType="Parent" from="roll" to="roll"/>
+				<ParameterMapping sourceType="Parent" from="pitch" to="pitch"/>
+				<ParameterMapping sourceType="Parent" from="yaw" to="yaw"/>
+				<ParameterMapping sourceType="Parent" from="tolerance" to="tolerance"/>
+				<ParameterMapping sourceType="Parent" from="timeoutMs" to="timeoutMs"/>
+				<ParameterMapping sourceType="Parent" from="preX" to="x"/>
+				<ParameterMapping sourceType="Parent" from="preY" to="y"/>
+				<ParameterMapping sourceType="Parent" from="preZ" to="z"/>
+			</ParameterMappings>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="PreGrasp" to="Grasp" eventName="Success">
+			<ParameterMappings>
+				<ParameterMapping sourceType="Parent" from="chain" to="chain"/>
+				<ParameterMapping sourceType="Parent" from="orientation" to="orientation"/>
+				<ParameterMapping sourceType="Parent" from="roll" to="roll"/>
+				<ParameterMapping sourceType="Parent" from="pitch" to="pitch"/>
+				<ParameterMapping sourceType="Parent" from="yaw" to="yaw"/>
+				<ParameterMapping sourceType="Parent" from="tolerance" to="tolerance"/>
+				<ParameterMapping sourceType="Parent" from="timeoutMs" to="timeoutMs"/>
+				<ParameterMapping sourceType="Parent" from="atX" to="x"/>
+				<ParameterMapping sourceType="Parent" from="atY" to="y"/>
+				<ParameterMapping sourceType="Parent" from="atZ" to="z"/>
+			</ParameterMappings>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="Grasp" to="Close" eventName="Success">
+			<ParameterMappings>
+				<ParameterMapping sourceType="Parent" from="hand" to="hand"/>
+				<ParameterMapping sourceType="Parent" from="timeoutMs" to="timeoutMs"/>
+				<ParameterMapping sourceType="Parent" from="requireObject" to="requireObject"/>
+			</ParameterMappings>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="Close" to="CheckHeld" eventName="Success">
+			<ParameterMappings>
+				<ParameterMapping sourceType="Parent" from="object" to="object"/>
+				<ParameterMapping sourceType="Output" from="heldObject" to="heldObject"/>
+			</ParameterMappings>
+			<ParameterMappingsToParentsLocal>
+				<ParameterMapping sourceType="Output" from="heldObject" to="heldObject"/>
+			</ParameterMappingsToParentsLocal>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="CheckHeld" to="Lift" eventName="Success">
+			<ParameterMappings>
+				<ParameterMapping sourceType="Parent" from="chain" to="chain"/>
+				<ParameterMapping sourceType="Parent" from="orientation" to="orientation"/>
+				<ParameterMapping sourceType="Parent" from="roll" to="roll"/>
+				<ParameterMapping sourceType="Parent" from="pitch" to="pitch"/>
+				<ParameterMapping sourceType="Parent" from="yaw" to="yaw"/>
+				<ParameterMapping sourceType="Parent" from="tolerance" to="tolerance"/>
+				<ParameterMapping sourceType="Parent" from="timeoutMs" to="timeoutMs"/>
+				<ParameterMapping sourceType="Parent" from="preX" to="x"/>
+				<ParameterMapping sourceType="Parent" from="preY" to="y"/>
+				<ParameterMapping sourceType="Parent" from="preZ" to="z"/>
+			</ParameterMappings>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="Lift" to="Success" eventName="Success">
+			<ParameterMappings/>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput>
+				<ParameterMapping sourceType="Parent" from="heldObject" to="heldObject"/>
+			</ParameterMappingsToParentsOutput>
+		</Transition>
+		<Transition from="Locate" to="Failure" eventName="Failure">
+			<ParameterMappings/>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="Waypoints" to="Failure" eventName="Failure">
+			<ParameterMappings/>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="Open" to="Failure" eventName="Failure">
+			<ParameterMappings/>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="PreGrasp" to="Failure" eventName="Failure">
+			<ParameterMappings/>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="Grasp" to="Failure" eventName="Failure">
+			<ParameterMappings/>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="Close" to="Failure" eventName="Failure">
+			<ParameterMappings/>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="CheckHeld" to="Failure" eventName="Failure">
+			<ParameterMappings/>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+		<Transition from="Lift" to="Failure" eventName="Failure">
+			<ParameterMappings/>
+			<ParameterMappingsToParentsLocal/>
+			<ParameterMappingsToParentsOutput/>
+		</Transition>
+	</Transitions>
+</State>
