@@ -20,6 +20,7 @@ option(SCC_BUILD_TESTS "Build the test suite" ON)
 option(SCC_BUILD_BENCH "Build the benchmarks" ON)
 option(SCC_BUILD_FUZZ "Build the libFuzzer targets (needs clang 19)" OFF)
 option(SCC_WITH_SIM "Build the ODE simulation (sim_ode/: libode-dev, liburdfdom-dev)" ON)
+option(SCC_WITH_MIMALLOC "Link the scc executables with mimalloc (libmimalloc-dev)" ON)
 option(SCC_WITH_TOOLING "Build scc clone's C++ rewriting and scc lint (Clang libtooling: libclang-19-dev, llvm-19-dev)" ON)
 
 include(GNUInstallDirs)

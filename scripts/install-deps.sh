@@ -14,6 +14,8 @@ packages=(
   libeigen3-dev libode-dev liburdfdom-dev
   # CLI, JSON, templates, live monitor
   libcli11-dev nlohmann-json3-dev libkainjow-mustache-dev libcpp-httplib-dev
+  # the allocator of the scc executables (scc generate and validate allocate per XML node)
+  libmimalloc-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev libboost-dev python3 hyperfine
   # distribution

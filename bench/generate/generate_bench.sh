@@ -2,7 +2,7 @@
 # scc generate on the 10k-state synthetic package: the time to generate (goal < 2 s), and the
 # compile time a generated header adds per state with g++ -O2 (goal < 50 ms).
 #
-#   bench/generate/generate_bench.sh [SCC] [STATES]
+#   bench/generate/generate_bench.sh [SCC] [STATES]      (RUNS=7: hyperfine runs)
 #
 # The compile cost is measured as a difference in one run: a translation unit with the
 # runtime's generated-code header only, against one that also includes K generated headers
@@ -20,14 +20,24 @@ python3 "$src/bench/gen_package.py" --states "$states" --groups 100 --seed 1 "$w
 mapfile -t groups < <(find "$work/pkg" -name '*.scgxml' | sort)
 echo "package: $states states in ${#groups[@]} groups"
 
-if command -v hyperfine >/dev/null; then
-  hyperfine --warmup 1 --runs 5 --export-json "$work/gen.json" \
-    "rm -rf $work/gen && $scc generate --no-caret -o $work/gen ${groups[*]} 2>/dev/null" >/dev/null
-  median=$(python3 -c "import json,statistics;r=json.load(open('$work/gen.json'))['results'][0];print(f\"{statistics.median(r['times']):.3f}\")")
-else
-  start=$(date +%s.%N); "$scc" generate --no-caret -o "$work/gen" "${groups[@]}" 2>/dev/null; end=$(date +%s.%N)
-  median=$(echo "$end - $start" | bc)
+command -v hyperfine >/dev/null || { echo "generate_bench: needs hyperfine (apt-get install hyperfine)"; exit 1; }
+# A fresh generation each run: the output folder is removed before it (--prepare, not timed).
+# BASELINE=/path/to/older/scc times that binary too, right after this one in the same hyperfine
+# call, for a ratio measured under the same conditions (run it on a quiet machine).
+commands=("$scc generate --no-caret -o $work/gen ${groups[*]} 2>/dev/null")
+[[ -n "${BASELINE:-}" ]] && commands+=("$BASELINE generate --no-caret -o $work/gen ${groups[*]} 2>/dev/null")
+hyperfine --warmup 1 --runs "${RUNS:-7}" --export-json "$work/gen.json" --prepare "rm -rf $work/gen" \
+  "${commands[@]}" >/dev/null
+read -r median base < <(python3 -c "
+import json, statistics
+r = json.load(open('$work/gen.json'))['results']
+m = [statistics.median(x['times']) for x in r]
+print(f'{m[0]:.3f}', f'{m[1]:.3f}' if len(m) > 1 else '-')")
+if [[ "$base" != "-" ]]; then
+  python3 -c "print(f'baseline $BASELINE: median $base s; this scc is {$base / $median:.2f}x faster')"
 fi
+rm -rf "$work/gen"
+"$scc" generate --no-caret -o "$work/gen" "${groups[@]}" 2>/dev/null
 files=$(find "$work/gen" -name '*.generated.h' | wc -l)
 echo "scc generate: median ${median} s for $files state headers (goal < 2 s)"
 /usr/bin/time -f "peak RSS %M kB" "$scc" generate --no-caret -o "$work/gen3" "${groups[@]}" 2>&1 >/dev/null | tail -1

@@ -29,15 +29,29 @@ else()
   target_sources(scc_cli_commands PRIVATE SimRunDisabled.cpp)
 endif()
 
+# mimalloc replaces malloc in the two executables (the libraries and the user's plugins then
+# allocate through it too): loading 10k XML files is a malloc of every node and attribute, and
+# glibc's per-thread arenas took a fifth of scc generate's instructions (bench/README.md,
+# issue 4). Libraries and test binaries keep the system allocator, so sanitizer builds are not
+# affected. It comes first on the link line, so that its malloc is found before libc's.
+set(scc_allocator "")
+if(SCC_WITH_MIMALLOC)
+  find_package(mimalloc CONFIG REQUIRED)
+  set(scc_allocator mimalloc)
+endif()
+
 add_executable(scc Main.cpp)
-target_link_libraries(scc PRIVATE scc_cli_commands CLI11::CLI11)
+target_link_libraries(scc PRIVATE ${scc_allocator} scc_cli_commands CLI11::CLI11)
+if(SCC_WITH_MIMALLOC)
+  target_compile_definitions(scc PRIVATE SCC_WITH_MIMALLOC)
+endif()
 target_compile_definitions(scc PRIVATE SCC_VERSION="${PROJECT_VERSION}")
 scc_warnings(scc)
 install(TARGETS scc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The RemoteStateOfferer of one group (scc run starts one per group; IceGrid when deployed).
 add_executable(scc-offerer OffererMain.cpp)
-target_link_libraries(scc-offerer PRIVATE scc_cli_commands)
+target_link_libraries(scc-offerer PRIVATE ${scc_allocator} scc_cli_commands)
 target_compile_definitions(scc-offerer PRIVATE SCC_VERSION="${PROJECT_VERSION}")
 scc_warnings(scc-offerer)
 add_dependencies(scc scc-offerer)

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "scc/check/Validator.h"
@@ -11,6 +12,7 @@
 #include "scc/cli/Session.h"
 #include "scc/gen/GroupGenerator.h"
 #include "scc/support/Files.h"
+#include "scc/support/OutputFolder.h"
 
 namespace scc::cli {
 namespace fs = std::filesystem;
@@ -22,13 +24,13 @@ struct WriteCounts {
   std::atomic<int> unchanged{0};
 };
 
-bool writeInside(const fs::path& root, const gen::GeneratedFile& file, Session& session,
+bool writeInside(const OutputFolder& folder, const gen::GeneratedFile& file, Session& session,
                  bool neverOverwrite, WriteCounts& counts) {
-  fs::path dest = root / file.path;
+  fs::path dest = folder.root() / file.path;
   auto where = [&] { return SourceLoc{session.sources.addPath(dest.string()), 0, 0, 0}; };
-  if (!isWithin(root, dest)) {
+  if (!folder.admits(dest)) {
     session.diags.report(Rule::GenerateOutsideOutput, where(),
-                         "refusing to write outside '" + root.string() + "'");
+                         "refusing to write outside '" + folder.root().string() + "'");
     return false;
   }
   std::error_code ec;
@@ -126,14 +128,17 @@ int runGenerate(const GenerateOptions& options) {
   if (!templates) return session.finish();
 
   fs::path outDir = options.outDir;
+  const OutputFolder output(outDir);
+  std::optional<OutputFolder> skeletonFolder;
+  if (options.skeletons) skeletonFolder.emplace(*options.skeletons);
   WriteCounts counts;
   auto generate = [&](const model::Group& g, const gen::TemplateSet& set) {
     fs::path userCode = options.skeletons
                             ? fs::path(*options.skeletons)
                             : (options.userCode ? fs::path(*options.userCode) : g.dir);
-    if (options.skeletons && !options.listOutputs) {
+    if (skeletonFolder && !options.listOutputs) {
       for (const gen::GeneratedFile& f : gen::skeletonFiles(g, set))
-        writeInside(userCode, f, session, true, counts);
+        writeInside(*skeletonFolder, f, session, true, counts);
     }
     auto files = gen::generateGroup(session.workspace, g, userCode, set, session.diags);
     if (!files) return;
@@ -141,7 +146,7 @@ int runGenerate(const GenerateOptions& options) {
       if (options.listOutputs) {
         std::cout << (outDir / f.path).string() << '\n';
       } else {
-        writeInside(outDir, f, session, false, counts);
+        writeInside(output, f, session, false, counts);
       }
     }
   };

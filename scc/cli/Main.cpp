@@ -6,6 +6,10 @@
 
 #include "scc/cli/Commands.h"
 
+#ifdef SCC_WITH_MIMALLOC
+#include <mimalloc.h>
+#endif
+
 namespace {
 
 using namespace scc::cli;
@@ -37,6 +41,14 @@ void addDiagnostics(CLI::App& app, DiagnosticOptions& o, bool withWerror) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef SCC_WITH_MIMALLOC
+  // 2 MiB pages for the heap: loading a 10k-state package touched ~40k fresh 4 KiB pages, and a
+  // page fault costs ~15 us in a VM, a third of scc validate's and generate's time
+  // (bench/README.md).
+  mi_option_enable(mi_option_large_os_pages);
+  mi_option_set(mi_option_eager_commit_delay, 0);  // the worker threads' first segments too
+  mi_option_disable(mi_option_allow_decommit);     // a short-lived process: keep what it freed
+#endif
   CLI::App app{
       "scc - a toolchain for ArmarX statecharts: validate, generate, clone and run statechart "
       "groups.\n"

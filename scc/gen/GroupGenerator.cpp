@@ -15,30 +15,37 @@ using kainjow::mustache::data;
 namespace {
 
 // Names the generated code reserves inside a state's class.
-const std::set<std::string> kReserved = {"EventTag", "Inputs", "Locals", "Outputs", "in", "local", "out",
-                                         "GetName", "kSignature"};
+const std::set<std::string> kReserved = {"EventTag", "Inputs", "Locals",  "Outputs",   "in",
+                                         "local",    "out",    "GetName", "kSignature"};
 
 class NameChecker {
-public:
-  NameChecker(const SourceManager& sources, DiagnosticEngine& diags) : sources_(sources), diags_(diags) {}
+ public:
+  NameChecker(const SourceManager& sources, DiagnosticEngine& diags)
+      : sources_(sources), diags_(diags) {}
 
-  void check(std::string_view what, const std::string& name, SourceLoc element, std::string_view attribute) {
+  void check(std::string_view what, const std::string& name, SourceLoc element,
+             std::string_view attribute) {
     if (isCppIdentifier(name)) return;
     ok_ = false;
     diags_
         .report(Rule::GenerateBadName, sources_.attributeLoc(element, attribute),
-                std::string(what) + " '" + name + "' is not a C++ identifier, so scc generate cannot name it in code")
-        .note("rename it to letters, digits and '_' (not starting with a digit), and not a C++ keyword");
+                std::string(what) + " '" + name +
+                    "' is not a C++ identifier, so scc generate cannot name it in code")
+        .note(
+            "rename it to letters, digits and '_' (not starting with a digit), and not a C++ "
+            "keyword");
   }
-  void reserved(std::string_view what, const std::string& name, SourceLoc element, std::string_view attribute) {
+  void reserved(std::string_view what, const std::string& name, SourceLoc element,
+                std::string_view attribute) {
     if (!kReserved.contains(name)) return;
     ok_ = false;
     diags_.report(Rule::GenerateBadName, sources_.attributeLoc(element, attribute),
-                  std::string(what) + " '" + name + "' clashes with a name of the generated class; rename it");
+                  std::string(what) + " '" + name +
+                      "' clashes with a name of the generated class; rename it");
   }
   [[nodiscard]] bool ok() const { return ok_; }
 
-private:
+ private:
   const SourceManager& sources_;
   DiagnosticEngine& diags_;
   bool ok_ = true;
@@ -55,11 +62,12 @@ data parameterList(const std::vector<model::Parameter>& params) {
   data list = data::type::list;
   for (std::size_t slot = 0; slot < params.size(); ++slot) {
     const model::Parameter& p = params[slot];
+    const model::Type type = p.parsedType();
     data item;
     item.set("name", p.name);
-    item.set("type", cppType(p.parsedType()));
+    item.set("type", cppType(type));
     item.set("slot", std::to_string(slot));
-    std::string doc = p.parsedType().docName() + (p.isOptional() ? ", optional" : "");
+    std::string doc = type.docName() + (p.isOptional() ? ", optional" : "");
     if (p.description) doc += ": " + oneLine(*p.description);
     item.set("doc", doc);
     list.push_back(item);
@@ -91,14 +99,17 @@ data proxyData(const model::Group& group, data& headers) {
 
 std::size_t countKnownProxies(const model::Group& group) {
   std::size_t n = 0;
-  for (const model::Proxy& p : group.proxies) n += resolve::findProxy(p.value) != nullptr ? 1 : 0;
+  for (const model::Proxy& p : group.proxies)
+    n += resolve::findProxy(p.value) != nullptr ? 1 : 0;
   return n;
 }
 
 }  // namespace
 
-std::optional<std::vector<GeneratedFile>> generateGroup(const resolve::Workspace& ws, const model::Group& group,
-                                                        const fs::path& userCodeDir, const TemplateSet& templates,
+std::optional<std::vector<GeneratedFile>> generateGroup(const resolve::Workspace& ws,
+                                                        const model::Group& group,
+                                                        const fs::path& userCodeDir,
+                                                        const TemplateSet& templates,
                                                         DiagnosticEngine& diags) {
   const SourceManager& sources = ws.sources();
   NameChecker names(sources, diags);
@@ -113,7 +124,8 @@ std::optional<std::vector<GeneratedFile>> generateGroup(const resolve::Workspace
         names.check("parameter name", p.name, p.loc, "name");
         if (!p.parsedType().valid()) {
           diags.report(Rule::TypeUnknown, sources.attributeLoc(p.loc, "type"),
-                       "parameter '" + p.name + "' has unknown type '" + p.type + "'; scc generate needs its C++ type");
+                       "parameter '" + p.name + "' has unknown type '" + p.type +
+                           "'; scc generate needs its C++ type");
           return std::nullopt;
         }
       }
@@ -124,9 +136,11 @@ std::optional<std::vector<GeneratedFile>> generateGroup(const resolve::Workspace
       names.check("event name", ev, at, declared != nullptr ? "name" : "uuid");
       names.reserved("event name", ev, at, "name");
       if (ev == s.name) {
-        diags.report(Rule::GenerateBadName, sources.attributeLoc(at, "name"),
-                     "event '" + ev + "' has the name of its state; the generated event type would be hidden by the "
-                     "state's class; rename one of them");
+        diags.report(
+            Rule::GenerateBadName, sources.attributeLoc(at, "name"),
+            "event '" + ev +
+                "' has the name of its state; the generated event type would be hidden by the "
+                "state's class; rename one of them");
         return std::nullopt;
       }
     }
@@ -184,7 +198,8 @@ std::optional<std::vector<GeneratedFile>> generateGroup(const resolve::Workspace
   data plugin;
   plugin.set("group", group.name);
   plugin.set("classes", classes);
-  out.push_back({dir / (group.name + "Plugin.generated.cpp"), templates.render("plugin.generated.cpp", plugin)});
+  out.push_back({dir / (group.name + "Plugin.generated.cpp"),
+                 templates.render("plugin.generated.cpp", plugin)});
   return out;
 }
 
@@ -214,7 +229,8 @@ std::vector<fs::path> generationInputs(const resolve::Workspace& ws, const model
   std::vector<fs::path> out;
   for (const model::Group* g : resolve::dependencyClosure(ws, {&group})) {
     out.push_back(g->file);
-    for (const model::StateEntry& e : g->states) out.push_back(g->dir / e.filename);
+    for (const model::StateEntry& e : g->states)
+      out.push_back(g->dir / e.filename);
   }
   return out;
 }

@@ -90,7 +90,9 @@ bool writeFileIfChanged(const fs::path& path, const std::string& contents, std::
                         bool* wrote) {
   if (wrote != nullptr) *wrote = false;
   std::string ignored;
-  if (auto existing = readFile(path, ignored); existing && *existing == contents) return true;
+  bool notFound = false;
+  if (auto existing = readFile(path, ignored, notFound); existing && *existing == contents)
+    return true;
   std::error_code ec;
   // A symlink stays a symlink: the file it points to is rewritten (callers that must stay
   // inside a folder check the resolved path, see isWithin).
@@ -110,7 +112,11 @@ bool writeFileIfChanged(const fs::path& path, const std::string& contents, std::
   }
   // The rewritten file keeps the permissions the user gave the old one.
   std::optional<fs::perms> perms;
-  if (auto st = fs::status(target, ec); !ec && fs::exists(st)) perms = st.permissions();
+  if (notFound && !link) {
+    // a new file: nothing to keep
+  } else if (auto st = fs::status(target, ec); !ec && fs::exists(st)) {
+    perms = st.permissions();
+  }
   ec.clear();
   // Write to a temporary file and rename, so a crash never leaves a half-written file.
   fs::path tmp = target;
