@@ -16,7 +16,8 @@ bool anyFileUnder(const std::vector<fs::path>& files, const fs::path& root) {
   fs::path base = fs::weakly_canonical(root, ec);
   for (const fs::path& f : files) {
     fs::path p = fs::weakly_canonical(f, ec);
-    if (std::mismatch(base.begin(), base.end(), p.begin(), p.end()).first == base.end()) return true;
+    if (std::mismatch(base.begin(), base.end(), p.begin(), p.end()).first == base.end())
+      return true;
   }
   return false;
 }
@@ -39,7 +40,8 @@ int runValidate(const ValidateOptions& options) {
     }
     if (fs::is_regular_file(p, ec) && p.extension() != ".scgxml") {
       session.diags.report(Rule::NoGroupsFound, SourceLoc{session.sources.addPath(input), 0, 0, 0},
-                           "not a statechart group file (*.scgxml); pass the group file or a folder that holds groups");
+                           "not a statechart group file (*.scgxml); pass the group file or a "
+                           "folder that holds groups");
       continue;
     }
     roots.push_back(p);
@@ -54,10 +56,12 @@ int runValidate(const ValidateOptions& options) {
   session.workspace.load();
 
   std::vector<const model::Group*> groups;
-  for (const fs::path& root : roots) {
-    auto found = session.workspace.groupsUnder(root);
-    if (found.empty() && !anyFileUnder(session.workspace.groupFilesFound(), root)) {
-      session.diags.report(Rule::NoGroupsFound, SourceLoc{session.sources.addPath(root.string()), 0, 0, 0},
+  const auto under = session.workspace.groupsUnder(roots);
+  for (std::size_t k = 0; k < roots.size(); ++k) {
+    const auto& found = under[k];
+    if (found.empty() && !anyFileUnder(session.workspace.groupFilesFound(), roots[k])) {
+      session.diags.report(Rule::NoGroupsFound,
+                           SourceLoc{session.sources.addPath(roots[k].string()), 0, 0, 0},
                            "no statechart group (*.scgxml) found here");
     }
     groups.insert(groups.end(), found.begin(), found.end());

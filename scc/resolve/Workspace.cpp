@@ -353,13 +353,24 @@ const model::Group* Workspace::findGroupByOfferer(std::string_view proxyName) co
 }
 
 std::vector<const model::Group*> Workspace::groupsUnder(const fs::path& path) const {
+  return groupsUnder(std::vector<fs::path>{path}).front();
+}
+
+std::vector<std::vector<const model::Group*>> Workspace::groupsUnder(
+    const std::vector<fs::path>& paths) const {
   std::error_code ec;
-  fs::path base = fs::weakly_canonical(path, ec);
-  std::vector<const model::Group*> out;
-  for (const auto& g : groups_) {
-    fs::path file = fs::weakly_canonical(g->file, ec);
-    auto [b, f] = std::mismatch(base.begin(), base.end(), file.begin(), file.end());
-    if (b == base.end()) out.push_back(g.get());
+  std::vector<fs::path> files;
+  files.reserve(groups_.size());
+  for (const auto& g : groups_)
+    files.push_back(fs::weakly_canonical(g->file, ec));
+  std::vector<std::vector<const model::Group*>> out;
+  for (const fs::path& path : paths) {
+    fs::path base = fs::weakly_canonical(path, ec);
+    std::vector<const model::Group*>& under = out.emplace_back();
+    for (std::size_t k = 0; k < groups_.size(); ++k) {
+      auto [b, f] = std::mismatch(base.begin(), base.end(), files[k].begin(), files[k].end());
+      if (b == base.end()) under.push_back(groups_[k].get());
+    }
   }
   return out;
 }

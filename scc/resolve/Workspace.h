@@ -21,7 +21,9 @@ namespace scc::resolve {
 struct StateRef {
   const model::Group* group = nullptr;
   const model::StateEntry* entry = nullptr;
-  [[nodiscard]] const model::State* state() const { return entry != nullptr ? entry->state.get() : nullptr; }
+  [[nodiscard]] const model::State* state() const {
+    return entry != nullptr ? entry->state.get() : nullptr;
+  }
 };
 
 // An XML file with a <State> root in a group folder that the group does not list.
@@ -36,7 +38,7 @@ struct OrphanFile {
 std::filesystem::path packageRootOf(const std::filesystem::path& groupFile);
 
 class Workspace {
-public:
+ public:
   Workspace(SourceManager& sources, DiagnosticEngine& diags) : sources_(sources), diags_(diags) {}
   Workspace(const Workspace&) = delete;
   Workspace& operator=(const Workspace&) = delete;
@@ -58,13 +60,20 @@ public:
   // The group behind a RemoteState's proxyName ("<Group>RemoteStateOfferer").
   [[nodiscard]] const model::Group* findGroupByOfferer(std::string_view proxyName) const;
   // Groups whose file lies under `path` (a folder) or is `path` (a group file).
-  [[nodiscard]] std::vector<const model::Group*> groupsUnder(const std::filesystem::path& path) const;
+  [[nodiscard]] std::vector<const model::Group*> groupsUnder(
+      const std::filesystem::path& path) const;
+  // The same for each of `paths`, resolving every group's file once (scc validate with 100 group
+  // files resolved 100 x 100 paths, ~90k readlink calls).
+  [[nodiscard]] std::vector<std::vector<const model::Group*>> groupsUnder(
+      const std::vector<std::filesystem::path>& paths) const;
   // Every state on the package path with this uuid (normally one).
   [[nodiscard]] std::vector<StateRef> statesWithUuid(std::string_view uuid) const;
   [[nodiscard]] StateRef stateInGroup(const model::Group& group, std::string_view uuid) const;
   [[nodiscard]] const model::ProfileTree& profiles() const { return profiles_; }
   // Every *.scgxml file the scan found, whether or not it could be read.
-  [[nodiscard]] const std::vector<std::filesystem::path>& groupFilesFound() const { return groupFiles_; }
+  [[nodiscard]] const std::vector<std::filesystem::path>& groupFilesFound() const {
+    return groupFiles_;
+  }
   [[nodiscard]] const std::vector<OrphanFile>& orphans() const { return orphans_; }
   // Group names whose .scgxml could not be read (named after the file), so that references to
   // them can say so instead of "not found".
@@ -72,15 +81,18 @@ public:
   // True if some state file listed by the group could not be read.
   [[nodiscard]] bool hasUnreadableStates(const model::Group& group) const;
   // Groups with the same name as an earlier one (reported; not indexed).
-  [[nodiscard]] const std::vector<std::unique_ptr<model::Group>>& duplicateGroups() const { return duplicates_; }
+  [[nodiscard]] const std::vector<std::unique_ptr<model::Group>>& duplicateGroups() const {
+    return duplicates_;
+  }
 
   [[nodiscard]] SourceManager& sources() const { return sources_; }
   [[nodiscard]] DiagnosticEngine& diagnostics() const { return diags_; }
 
-private:
+ private:
   void scan(const std::filesystem::path& root, std::vector<std::filesystem::path>& groupFiles,
             std::vector<std::filesystem::path>& profileFiles);
-  void scanUnsorted(const std::filesystem::path& root, std::vector<std::filesystem::path>& groupFiles,
+  void scanUnsorted(const std::filesystem::path& root,
+                    std::vector<std::filesystem::path>& groupFiles,
                     std::vector<std::filesystem::path>& profileFiles);
   struct GroupJob;
   struct StateJob;
