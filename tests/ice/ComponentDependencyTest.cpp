@@ -154,8 +154,14 @@ TEST(IceComponents, GroupStartsWhenItsComponentIsUpWaitsWhileItIsGoneAndResumes)
   component = std::make_unique<ComponentServer>(communicator, *locator);
   ASSERT_EQ(waiting->future.wait_for(10s), std::future_status::ready) << slurp(log);
   EXPECT_EQ(waiting->future.get(), std::make_pair(std::string("Done"), 3));
-  EXPECT_THAT(slurp(log),
-              HasSubstr("group 'IceComponentGroup': its components are back; resuming"));
+  // The offerer logs after it resumed, so the entry can finish before the line is written.
+  EXPECT_TRUE(test::eventually(
+      [&] {
+        return slurp(log).find("group 'IceComponentGroup': its components are back; resuming") !=
+               std::string::npos;
+      },
+      10s))
+      << slurp(log);
 
   pid_t pid = launcher.pidOf("IceComponentGroup");
   launcher.stopAll();
