@@ -1,6 +1,5 @@
 #include "scc/clone/ProfilesFile.h"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -178,18 +177,7 @@ bool writeProfilesFile(const ProfilesUpdate& update, SourceManager& sources,
   std::error_code ec;
   fs::create_directories(update.file.parent_path(), ec);
   std::string error;
-  if (!update.exists) {
-    // O_EXCL: a file that appeared since the plan is never replaced.
-    int fd = ::open(update.file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) {
-      diags.report(errno == EEXIST ? Rule::CloneTargetExists : Rule::CloneWriteFailed,
-                   fileLoc(sources, update.file),
-                   errno == EEXIST ? "file appeared while scc clone ran; it was not overwritten"
-                                   : std::string("cannot write: ") + std::strerror(errno));
-      return false;
-    }
-    ::close(fd);
-  } else {
+  if (update.exists) {
     auto now = readFile(update.file, error);
     if (!now || *now != update.oldContents) {
       diags.report(Rule::CloneTargetExists, fileLoc(sources, update.file),
@@ -197,15 +185,26 @@ bool writeProfilesFile(const ProfilesUpdate& update, SourceManager& sources,
       return false;
     }
   }
-  // The new text goes to a temporary file beside it, then replaces it in one step.
+  // The new text goes to a temporary file beside it, then takes the file's place in one step: by
+  // rename over the file read above, or, for a new file, by link(), which fails if a file
+  // appeared since the plan (an existing file is never replaced).
   fs::path temp = update.file;
   temp += ".scc-clone.tmp";
-  if (!writeFileIfChanged(temp, update.contents, error) ||
-      std::rename(temp.c_str(), update.file.c_str()) != 0) {
-    fs::remove(temp, ec);
-    if (!update.exists) fs::remove(update.file, ec);  // the empty placeholder made above
-    diags.report(Rule::CloneWriteFailed, fileLoc(sources, update.file),
-                 "cannot write: " + (error.empty() ? std::string(std::strerror(errno)) : error));
+  bool ok = writeFileIfChanged(temp, update.contents, error);
+  int failure = 0;
+  if (ok) {
+    ok = update.exists ? std::rename(temp.c_str(), update.file.c_str()) == 0
+                       : ::link(temp.c_str(), update.file.c_str()) == 0;
+    failure = ok ? 0 : errno;
+  }
+  fs::remove(temp, ec);  // after link() the file keeps its own name; after rename it is gone
+  if (!ok) {
+    const bool appeared = failure == EEXIST && !update.exists;
+    diags.report(
+        appeared ? Rule::CloneTargetExists : Rule::CloneWriteFailed, fileLoc(sources, update.file),
+        appeared
+            ? std::string("file appeared while scc clone ran; it was not overwritten")
+            : "cannot write: " + (error.empty() ? std::string(std::strerror(failure)) : error));
     return false;
   }
   return true;
