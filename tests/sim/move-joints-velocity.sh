@@ -64,7 +64,9 @@ expect "Velocity away from the target" 3 "velocity -0\.5 of 'arm_joint_1' does n
   -i 'jointVelocities={"arm_joint_1": -0.5}' -i 'jointTargets={"arm_joint_1": 1.0}'
 expect "Velocity beyond a limit times out" 3 'velocity mode not done after 1000 ms: not within 0\.02 of the targets: arm_joint_2 at 1\.[0-9]+ \(target 3\)' -- \
   -i 'jointVelocities={"arm_joint_2": 1.0}' -i 'jointTargets={"arm_joint_2": 3.0}' -i timeoutMs=1000
-expect "Velocity blocked by a limit during a duration" 3 'blocked during 3000 ms: arm_joint_2 moved 1\.[0-9]+ of 3' -- \
-  -i 'jointVelocities={"arm_joint_2": 1.0}' -i durationMs=3000 -i timeoutMs=5000
+# 4 s at 1 rad/s against a limit about 1.5 rad away: well under half the travel (the skill's
+# "blocked" rule), where 3 s put half the travel (1.5) at the limit itself and the result was a toss-up.
+expect "Velocity blocked by a limit during a duration" 3 'blocked during 4000 ms: arm_joint_2 moved 1\.[0-9]+ of 4' -- \
+  -i 'jointVelocities={"arm_joint_2": 1.0}' -i durationMs=4000 -i timeoutMs=6000
 expect "Velocity mode without a velocity" 3 'jointVelocities is empty' -- -i durationMs=100
 [[ $fails -eq 0 ]]
