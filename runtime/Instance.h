@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "runtime/Event.h"
+#include "runtime/LevelMutex.h"
 #include "runtime/Program.h"
 #include "runtime/RingQueue.h"
 
@@ -24,10 +25,9 @@ class UserState;
 struct ParamValues {
   std::vector<Value> values;
   void resize(std::size_t n) { values.resize(n); }
-  void reset() {
-    for (Value& v : values) {
-      if (v.isSet()) v.reset();
-    }
+  [[gnu::always_inline]] void reset() {
+    for (Value& v : values)
+      v.reset();  // cheap for unset and plain values
   }
 };
 
@@ -38,7 +38,7 @@ struct Level {
   std::mutex queueMutex;  // leaf lock: guards `queue` only
   RingQueue<Event> queue;
   std::atomic<std::uint32_t> queued{0};  // queue.size(), readable without the lock
-  std::mutex processMutex;               // held while a thread processes or breaks this level
+  LevelMutex processMutex;               // held while a thread processes or breaks this level
   // Counters, written only by the thread holding processMutex (so no read-modify-write).
   std::atomic<std::uint64_t> processed{0};
   std::atomic<std::uint64_t> dropped{0};

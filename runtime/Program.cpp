@@ -11,14 +11,6 @@ std::uint32_t ParamTable::find(std::string_view name) const {
   return kNone;
 }
 
-std::uint32_t SubstateSpec::transitionFor(EventId event) const {
-  // Few transitions leave one substate: a linear scan beats a binary search here.
-  for (const auto& [e, index] : outgoing) {
-    if (e == event) return index;
-  }
-  return kNone;
-}
-
 Program::Program() { internEvent("Failure"); }
 
 EventId Program::internEvent(std::string_view name) {

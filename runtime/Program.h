@@ -68,7 +68,13 @@ struct SubstateSpec {
   // Outgoing transitions, sorted by event id: (event, index into StateSpec::transitions).
   std::vector<std::pair<EventId, std::uint32_t>> outgoing;
 
-  [[nodiscard]] std::uint32_t transitionFor(EventId event) const;
+  [[nodiscard]] std::uint32_t transitionFor(EventId event) const {
+    // Few transitions leave one substate: a linear scan beats a binary search here.
+    for (const auto& [e, index] : outgoing) {
+      if (e == event) return index;
+    }
+    return kNone;
+  }
 };
 
 struct TransitionSpec {
@@ -78,6 +84,12 @@ struct TransitionSpec {
   std::vector<Copy> intoTarget;  // into the target substate's inputs
   std::vector<Copy> toLocal;     // into the parent's locals
   std::vector<Copy> toOutput;    // into the parent's outputs
+  // The builder proved that intoTarget sets every input of the target with its own type (see
+  // ProgramBuilder's inputsProven), so entering the target needs no input check.
+  bool targetInputsProven = false;
+  // From a plain leaf to a plain leaf (StateSpec::plainLeaf), with proven inputs and copies
+  // that cannot fail: Statechart::takeTransition's short path.
+  bool betweenPlainLeaves = false;
 };
 
 struct ConditionSpec {
@@ -95,10 +107,11 @@ struct StateSpec {
   const GroupRuntime* group = nullptr;
   ParamTable inputs, outputs, locals;
   std::vector<SubstateSpec> substates;
-  std::uint32_t start = kNone;        // index of the initial substate
-  std::vector<Copy> startCopies;      // StartState mappings into the initial substate
+  std::uint32_t start = kNone;     // index of the initial substate
+  std::vector<Copy> startCopies;   // StartState mappings into the initial substate
+  bool startInputsProven = false;  // as TransitionSpec::targetInputsProven, for startCopies
   std::vector<TransitionSpec> transitions;
-  std::vector<EventId> events;        // the events it can raise (declared, end events, Failure)
+  std::vector<EventId> events;  // the events it can raise (declared, end events, Failure)
   std::optional<std::pair<EventId, std::uint32_t>> timeout;  // (event, ms)
   std::vector<ConditionSpec> conditions;
   UserStateFactory factory = nullptr;  // null: default (empty) phases
@@ -107,6 +120,9 @@ struct StateSpec {
   // (proxyName, stateName and the target's inputs), its outputs whatever the transitions from
   // it read. Types are checked against the target state when it is entered, not here.
   bool dynamic = false;
+  // No user class, substates, timeout or conditions, and not dynamic: entering and leaving it
+  // only sets its parameters and its active flag (set by the builder once the state is built).
+  bool plainLeaf = false;
 
   [[nodiscard]] bool hasSubstates() const { return !substates.empty(); }
 };
@@ -116,11 +132,11 @@ struct GroupRuntime {
   std::string name;
   std::string package;
   std::unordered_map<std::string, std::string> properties;  // merged Configuration lines
-  std::vector<std::string> proxies;                          // "<Lib>.<member>"
+  std::vector<std::string> proxies;                         // "<Lib>.<member>"
 };
 
 class Program {
-public:
+ public:
   Program();
 
   EventId internEvent(std::string_view name);
@@ -142,7 +158,7 @@ public:
   [[nodiscard]] std::string profile() const { return profile_; }
   void setProfile(std::string profile) { profile_ = std::move(profile); }
 
-private:
+ private:
   std::vector<std::string> eventNames_;
   std::unordered_map<std::string, EventId> eventIds_;
   std::vector<std::string> names_;

@@ -38,6 +38,9 @@ public:
                        didYouMean(topName, names) + "; its states are " + quotedList(names)};
     }
     program_->setTop(&compile(group, *entry));
+    for (auto& [key, spec] : specs_) markPlainLeaf(*spec);
+    for (auto& [original, shell] : shells_) markPlainLeaf(*shell);
+    for (auto& [key, spec] : specs_) markTransitionsBetweenPlainLeaves(*spec);
     return program_;
   }
 
@@ -124,6 +127,7 @@ private:
       const SubstateSpec& first = spec.substates[spec.start];
       spec.startCopies = compileCopies(state.startState->mappings, spec, nullptr,
                                        first.state != nullptr ? &first.state->inputs : nullptr);
+      spec.startInputsProven = inputsProven(spec, first, spec.startCopies);
     }
     for (const model::Transition& t : state.transitions) {
       TransitionSpec ts;
@@ -135,6 +139,7 @@ private:
       ts.intoTarget = compileCopies(t.mappings, spec, source, target != nullptr ? &target->inputs : nullptr);
       ts.toLocal = compileCopies(t.toParentsLocal, spec, source, &spec.locals);
       ts.toOutput = compileCopies(t.toParentsOutput, spec, source, &spec.outputs);
+      ts.targetInputsProven = inputsProven(spec, spec.substates[ts.to], ts.intoTarget);
       spec.substates[ts.from].outgoing.emplace_back(ts.event, static_cast<std::uint32_t>(spec.transitions.size()));
       spec.transitions.push_back(std::move(ts));
     }
@@ -260,6 +265,52 @@ private:
         outputsRead(t.toParentsOutput, &spec.outputs);
       }
     }
+  }
+
+  static void markPlainLeaf(StateSpec& spec) {
+    spec.plainLeaf = !spec.dynamic && spec.factory == nullptr && !spec.hasRun && spec.substates.empty() &&
+                     !spec.timeout && spec.conditions.empty();
+  }
+
+  static void markTransitionsBetweenPlainLeaves(StateSpec& spec) {
+    auto plain = [&spec](std::uint32_t index) {
+      const SubstateSpec& sub = spec.substates[index];
+      return sub.kind == SubstateKind::Local && sub.state != nullptr && sub.state->plainLeaf;
+    };
+    auto cannotFail = [](const std::vector<Copy>& copies) {
+      return std::all_of(copies.begin(), copies.end(),
+                         [](const Copy& c) { return !c.convert && c.source != CopySource::DataField; });
+    };
+    for (TransitionSpec& t : spec.transitions) {
+      t.betweenPlainLeaves = plain(t.from) && plain(t.to) && t.targetInputsProven && cannotFail(t.intoTarget) &&
+                             cannotFail(t.toLocal) && cannotFail(t.toOutput);
+    }
+  }
+
+  // True when `copies` give every input of the target substate a value of its own type, for
+  // sure: each comes from an input of the parent that the parent's entry checked (required, or
+  // with a default, and of the same type; inputs are read-only while the parent is active) or
+  // from a constant parsed for that input's type. Entering the target then skips checkInputs().
+  static bool inputsProven(const StateSpec& parent, const SubstateSpec& target, const std::vector<Copy>& copies) {
+    if (target.kind != SubstateKind::Local || target.state == nullptr || target.state->dynamic || parent.dynamic)
+      return false;
+    const ParamTable& inputs = target.state->inputs;
+    enum Slot : std::uint8_t { Unset, Proven, Unknown };
+    std::vector<Slot> slots(inputs.size(), Unset);
+    for (const Copy& c : copies) {
+      const model::Type& type = inputs.params[c.to].type;
+      bool proven = !c.convert;  // a conversion can fail
+      if (c.source == CopySource::ParentInput) {
+        const ParamSpec& from = parent.inputs.params[c.from];
+        proven = proven && from.type == type && (!from.optional || from.defaultValue);
+      } else {
+        // A local, an output, an event parameter or a datafield may be unset or of another kind.
+        proven = proven && c.source == CopySource::Constant && !type.isContainer();
+      }
+      // A later copy into the same input may overwrite a proven one.
+      slots[c.to] = proven && slots[c.to] != Unknown ? Proven : Unknown;
+    }
+    return std::all_of(slots.begin(), slots.end(), [](Slot s) { return s == Proven; });
   }
 
   std::vector<Copy> compileCopies(const model::ParameterMappingList& mappings, const StateSpec& parent,

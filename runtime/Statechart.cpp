@@ -40,7 +40,7 @@ class LevelLock {
 // Locks an instance's parameters when a run() thread may touch them.
 class ParamGuard {
  public:
-  explicit ParamGuard(Instance& i)
+  [[gnu::always_inline]] explicit ParamGuard(Instance& i)
       : mutex_(i.spec.hasRun || i.remote.load(std::memory_order_relaxed) ? &i.paramMutex
                                                                          : nullptr) {
     if (mutex_ != nullptr) mutex_->lock();
@@ -138,6 +138,8 @@ RunResult Statechart::wait(std::optional<std::chrono::milliseconds> timeout) {
 }
 
 void Statechart::stop(RunResult::Outcome why) {
+  DispatchState& ds = dispatchState();
+  InsideChart inside(ds, this);  // for ~Statechart: it may drain below
   {
     LevelLock lock(top_);
     {
@@ -157,11 +159,14 @@ void Statechart::stop(RunResult::Outcome why) {
   }
   resultChanged_.notify_all();
   timers_.clear();
+  // leave() may have deferred the stale events of the levels it broke (they are dropped now);
+  // a caller inside post() drains them itself.
+  if (ds.depth == 0) drainPending();
 }
 
 // --- posting and draining ---------------------------------------------------------------------
 
-void Statechart::post(Event e) {
+void Statechart::post(Event&& e) {
   DispatchState& ds = dispatchState();
   InsideChart inside(ds, this);  // for ~Statechart
   if (trace_ != nullptr) trace_->eventSent(e);
@@ -169,21 +174,21 @@ void Statechart::post(Event e) {
   Level& level = levelOf(*e.source);
   // Fast path: nothing is queued before this event and the level is free; process it here,
   // without a trip through the queue.
-  if (ds.depth == 0 && level.queued.load(std::memory_order_acquire) == 0 &&
+  if (ds.depth == 0 && level.queued.load(std::memory_order_seq_cst) == 0 &&
       level.processMutex.try_lock()) {
     ++ds.depth;
     dispatch(level, parent, e);
-    if (level.queued.load(std::memory_order_acquire) != 0) processQueue(level, parent);
+    if (level.queued.load(std::memory_order_seq_cst) != 0) processQueue(level, parent);
     --ds.depth;
     level.processMutex.unlock();
-    if (level.queued.load(std::memory_order_acquire) != 0) drain(level, parent);
+    if (level.queued.load(std::memory_order_seq_cst) != 0) drain(level, parent);
     if (!ds.pending.empty()) drainPending();
     return;
   }
   {
     std::lock_guard lock(level.queueMutex);
     level.queue.push(std::move(e));
-    level.queued.store(static_cast<std::uint32_t>(level.queue.size()), std::memory_order_release);
+    level.queued.store(static_cast<std::uint32_t>(level.queue.size()), std::memory_order_seq_cst);
   }
   ds.pending.push_back({this, &level, parent});
   if (ds.depth == 0) drainPending();
@@ -208,7 +213,7 @@ inline __attribute__((always_inline)) void Statechart::dispatch(Level& level, In
 }
 
 void Statechart::processQueue(Level& level, Instance* parent) {
-  while (level.queued.load(std::memory_order_acquire) != 0) {
+  while (level.queued.load(std::memory_order_seq_cst) != 0) {
     Event e;
     {
       std::lock_guard lock(level.queueMutex);
@@ -227,7 +232,7 @@ void Statechart::drain(Level& level, Instance* parent) {
     processQueue(level, parent);
     --dispatchState().depth;
     level.processMutex.unlock();
-    if (level.queued.load(std::memory_order_acquire) == 0)
+    if (level.queued.load(std::memory_order_seq_cst) == 0)
       return;  // else one arrived while we unlocked
   }
 }
@@ -343,6 +348,10 @@ inline __attribute__((always_inline)) void Statechart::takeTransition(Instance& 
                                                                       Instance& source,
                                                                       const TransitionSpec& t,
                                                                       const Event& e) {
+  if (t.betweenPlainLeaves && trace_ == nullptr && remote_ == nullptr) {
+    plainLeafTransition(parent, source, t, e);
+    return;
+  }
   leave(source, false);
   std::string error;
   const SubstateSpec& target = parent.spec.substates[t.to];
@@ -376,7 +385,35 @@ inline __attribute__((always_inline)) void Statechart::takeTransition(Instance& 
   }
   resetParameters(source);  // after the copies: a self-transition maps the source's outputs
   parent.activeChild = t.to;
-  enter(*next, error);
+  enter(*next, error, t.targetInputsProven);
+}
+
+// What leave(), the copies, resetParameters() and enter() come to for two plain leaves whose
+// copies cannot fail, with no trace and no remote states: no phases, no checks, no guards for
+// the leaves (neither has a run() thread), nothing to start.
+inline __attribute__((always_inline)) void Statechart::plainLeafTransition(Instance& parent,
+                                                                           Instance& source,
+                                                                           const TransitionSpec& t,
+                                                                           const Event& e) {
+  source.active.store(false, std::memory_order_release);
+  Instance& next = parent.child(t.to);
+  std::string error;  // stays empty: the builder proved that these copies cannot fail
+  {
+    ParamGuard parentGuard(parent);
+    copy(t.toLocal, parent, &source, &e, parent.locals, error);
+    copy(t.toOutput, parent, &source, &e, parent.outputs, error);
+    copy<true>(t.intoTarget, parent, &source, &e, next.nextInputs, error);
+  }
+  source.inputs.reset();
+  source.locals.reset();
+  source.outputs.reset();
+  parent.activeChild = t.to;
+  next.inputs.values.swap(next.nextInputs.values);
+  applyDefaults(next.spec.locals, next.locals);
+  applyDefaults(next.spec.outputs, next.outputs);
+  next.generation.store(next.generation.load(std::memory_order_relaxed) + 1,
+                        std::memory_order_release);
+  next.active.store(true, std::memory_order_release);
 }
 
 bool Statechart::postToActiveSubstate(std::string_view name, EventParameters params) {
@@ -400,14 +437,14 @@ bool Statechart::postToActiveSubstate(std::string_view name, EventParameters par
 // --- entering and leaving
 // -------------------------------------------------------------------------
 
-void Statechart::enter(Instance& i, std::string& error) {
+void Statechart::enter(Instance& i, std::string& error, bool inputsProven) {
   // Only the thread that holds the parent's level enters a state: a plain increment will do.
   std::uint64_t g = i.generation.load(std::memory_order_relaxed) + 1;
   const StateSpec& spec = i.spec;
   {
     ParamGuard guard(i);
-    std::swap(i.inputs, i.nextInputs);
-    checkInputs(i, error);
+    i.inputs.values.swap(i.nextInputs.values);
+    if (!inputsProven) checkInputs(i, error);
     applyDefaults(spec.locals, i.locals);
     applyDefaults(spec.outputs, i.outputs);
   }
@@ -421,6 +458,7 @@ void Statechart::enter(Instance& i, std::string& error) {
     fail(i, g, std::move(error));
     return;
   }
+  if (spec.plainLeaf && remote_ == nullptr) return;  // nothing else to start
   if (spec.dynamic) {
     enterDynamic(i, g);
     return;
@@ -533,7 +571,7 @@ void Statechart::enterChildren(Instance& i) {
       copy(spec.startCopies, i, nullptr, nullptr, first.nextInputs, error);
     }
     i.activeChild = spec.start;
-    enter(first, error);
+    enter(first, error, spec.startInputsProven);
   }
   // Events the children raised while entering wait in this level's queue.
   dispatchState().pending.push_back({this, &level, &i});
@@ -560,14 +598,24 @@ void Statechart::leave(Instance& i, bool broken) {
   if (!i.active.load(std::memory_order_acquire)) return;
   // Leaf first: break the active substate (and its substates) before this state's own exit.
   if (i.level) {
-    LevelLock lock(*i.level);
-    if (Instance* child = i.activeChildInstance()) {
-      leave(*child, true);
-      resetParameters(*child);
-      i.activeChild = kNone;
+    {
+      LevelLock lock(*i.level);
+      if (Instance* child = i.activeChildInstance()) {
+        leave(*child, true);
+        resetParameters(*child);
+        i.activeChild = kNone;
+      }
     }
+    // A poster that found the level locked left its event queued for us (see post()): it is
+    // stale now, and processing it later drops and counts it.
+    if (i.level->queued.load(std::memory_order_seq_cst) != 0)
+      dispatchState().pending.push_back({this, i.level.get(), &i});
   }
   i.active.store(false, std::memory_order_release);  // run() sees isRunningTaskStopped()
+  if (i.spec.plainLeaf && remote_ == nullptr) {      // no phases to run, no conditions to remove
+    if (trace_ != nullptr) trace_->stateLeft(i, broken, millisSince(i.enteredAt));
+    return;
+  }
   if (i.remote.load(std::memory_order_relaxed)) {
     // A remote visit that has not reported yet is broken there (its onBreak runs remotely).
     if (!i.remoteDone.load(std::memory_order_relaxed)) i.remoteVia->breakVisit(i.remoteHandle);
@@ -633,7 +681,8 @@ void Statechart::checkInputs(Instance& i, std::string& error) const {
   }
 }
 
-void Statechart::applyDefaults(const ParamTable& table, ParamValues& values) {
+inline __attribute__((always_inline)) void Statechart::applyDefaults(const ParamTable& table,
+                                                                     ParamValues& values) {
   const ParamSpec* params = table.params.data();
   Value* v = values.values.data();
   for (std::size_t k = 0, n = table.size(); k < n; ++k) {
@@ -693,10 +742,9 @@ inline __attribute__((always_inline)) const Value* Statechart::sourceValue(const
   return nullptr;
 }
 
-inline __attribute__((always_inline)) bool Statechart::copy(const std::vector<Copy>& copies,
-                                                            Instance& parent, Instance* source,
-                                                            const Event* e, ParamValues& target,
-                                                            std::string& error) {
+template <bool kIntoUnset>
+inline bool Statechart::copy(const std::vector<Copy>& copies, Instance& parent, Instance* source,
+                             const Event* e, ParamValues& target, std::string& error) {
   // The common copies (a parameter to a parameter) stay in this loop; datafields and
   // conversions build temporaries and messages, so they go to copySlow().
   for (const Copy& c : copies) {
@@ -707,7 +755,12 @@ inline __attribute__((always_inline)) bool Statechart::copy(const std::vector<Co
     const Value* from = sourceValue(c, parent, source, e);
     // Unset sources leave the target unset. Types are checked where the value arrives:
     // entering the target checks its inputs.
-    if (from != nullptr && from->isSet()) target.values[c.to] = *from;
+    if (from == nullptr || !from->isSet()) continue;
+    if constexpr (kIntoUnset) {
+      target.values[c.to].assignToUnset(*from);
+    } else {
+      target.values[c.to].assign(*from);
+    }
   }
   return error.empty();
 }

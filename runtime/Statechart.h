@@ -99,7 +99,7 @@ class Statechart {
   [[nodiscard]] bool finished() const;
 
   // Posts an event; thread-safe. Processes it on the calling thread when its level is free.
-  void post(Event event);
+  void post(Event&& event);
   // Posts `event` as raised by the top state's active substate: the caller of a remote visit
   // sends events to it this way. False if the top state has no active substate or no such
   // event is known; an event that arrives after that substate was left is dropped.
@@ -131,9 +131,12 @@ class Statechart {
   void process(Level& level, Instance& parent, Event& e);
   void processTop(Event& e);
   void takeTransition(Instance& parent, Instance& source, const TransitionSpec& t, const Event& e);
+  void plainLeafTransition(Instance& parent, Instance& source, const TransitionSpec& t,
+                           const Event& e);
   void unhandledFailure(Instance& parent, Instance& source, const Event& e);
   // `error`: why mapping its inputs failed (it is entered, then fails); enter() adds its own.
-  void enter(Instance& i, std::string& error);
+  // `inputsProven`: the mappings are known to set every input with its type (Program.h).
+  void enter(Instance& i, std::string& error, bool inputsProven = false);
   void enterChildren(Instance& i);
   void leave(Instance& i, bool broken);
   void resetParameters(Instance& i);
@@ -142,8 +145,11 @@ class Statechart {
   void checkInputs(Instance& i, std::string& error) const;
   static void applyDefaults(const ParamTable& table, ParamValues& values);
   void fail(Instance& i, std::uint64_t generation, std::string reason);
-  bool copy(const std::vector<Copy>& copies, Instance& parent, Instance* source, const Event* e,
-            ParamValues& target, std::string& error);
+  // kIntoUnset: the target values are unset, or hold the copied value's kind (proven inputs).
+  template <bool kIntoUnset = false>
+  [[gnu::always_inline]] bool copy(const std::vector<Copy>& copies, Instance& parent,
+                                   Instance* source, const Event* e, ParamValues& target,
+                                   std::string& error);
   [[nodiscard]] const Value* sourceValue(const Copy& c, Instance& parent, Instance* source,
                                          const Event* e) const;
   void copySlow(const Copy& c, Instance& parent, Instance* source, const Event* e,

@@ -107,8 +107,26 @@ class Value {
     }
     return *this;
   }
+  // operator=, always inlined: for the runtime's parameter copies, where the call costs as much
+  // as copying a plain value.
+  [[gnu::always_inline]] void assign(const Value& other) {
+    if (this == &other) return;
+    if (isPlain(kind()) && isPlain(other.kind())) {
+      copyPlain(other);
+    } else {
+      assignOther(other);
+    }
+  }
+  // assign() into a value known to be unset (nothing to destroy, not `other`).
+  [[gnu::always_inline]] void assignToUnset(const Value& other) {
+    if (isPlain(other.kind())) {
+      copyPlain(other);
+    } else {
+      assignOther(other);
+    }
+  }
   // Unsets the value (cheaply for the plain kinds).
-  void reset() {
+  [[gnu::always_inline]] void reset() {
     if (isPlain(kind())) {
       std::construct_at(&data_, std::in_place_index<0>);  // nothing to destroy: reuse the storage
     } else {
@@ -145,7 +163,7 @@ class Value {
     return k <= TypeKind::Double || (k >= TypeKind::Vector3 && k <= TypeKind::Pose);
   }
   template <std::size_t I>
-  void constructFrom(const Value& other) {
+  [[gnu::always_inline]] void constructFrom(const Value& other) {
     std::construct_at(&data_, std::in_place_index<I>, *std::get_if<I>(&other.data_));
   }
   // Out of line, so that operator= stays small enough to inline where it is hot.
