@@ -379,6 +379,11 @@ inline __attribute__((always_inline)) void Statechart::takeTransition(Instance& 
     if (!error.empty()) {
       up.id = kFailure;
       up.reason = error;
+    } else if (e.id == kFailure && !e.reason.empty()) {
+      // A substate's failure was handled by ending here: say why, so that a composite skill
+      // that fails reports what failed inside it, level by level.
+      up.reason =
+          "'" + parent.path + "' reached its end state '" + target.name + "' after: " + e.reason;
     }
     post(std::move(up));
     return;

@@ -109,6 +109,19 @@ TEST_F(Lifecycle, UnhandledFailurePropagatesToTheTopAndFailsTheRun) {
   EXPECT_NE(r.reason.find("boom in onEnter"), std::string::npos) << r.reason;
 }
 
+// A composite skill whose substep failed ends in its own Failure end state; the run's reason
+// names every level and the substep's own reason.
+TEST_F(Lifecycle, AFailureHandledByAFailureEndStateKeepsItsReason) {
+  RunResult r = h.run("LifecycleGroup", "SkillTop");
+  EXPECT_EQ(r.outcome, RunResult::Outcome::Failed);
+  EXPECT_EQ(r.endState, "Failure");
+  EXPECT_NE(r.reason.find("'SkillTop' reached its end state 'Failure' after: 'SkillTop/Skill' "
+                          "reached its end state 'Failure' after: state 'SkillTop/Skill/Risky' "
+                          "onEnter: boom in onEnter"),
+            std::string::npos)
+      << r.reason;
+}
+
 TEST_F(Lifecycle, ParametersDoNotLeakBetweenVisits) {
   RunResult r = h.run("LifecycleGroup", "LeakTop");
   ASSERT_TRUE(r.ok()) << r.reason;
