@@ -163,13 +163,16 @@ int serve(int argc, char** argv, const sigset_t& signals) {
   auto servant = std::make_shared<wire::OffererServant>(group->name, publicStates, runner);
   components.watch(std::chrono::milliseconds(50),
                    [servant, group = o.group](bool up, const std::vector<std::string>& gone) {
-                     servant->setSuspended(!up);
+                     // Each line is written when it is already true for a caller: entries wait
+                     // once "went away" is printed, and "resuming" is printed before they go.
+                     if (!up) servant->setSuspended(true);
                      std::cerr << "scc-offerer: group '" << group << "': "
                                << (up ? "its components are back; resuming"
                                       : "a component went away; new entries wait:");
                      for (const auto& m : gone)
                        std::cerr << ' ' << m;
-                     std::cerr << '\n';
+                     std::cerr << '\n';  // std::cerr is unbuffered: out before entries resume
+                     if (up) servant->setSuspended(false);
                    });
 
   // Under IceGrid the node sets Offerer.Endpoints and Offerer.AdapterId; else we do.
