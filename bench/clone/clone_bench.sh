@@ -5,6 +5,9 @@
 # the same clone without user code, to separate the XML part from the Clang part.
 #
 #   bench/clone/clone_bench.sh [SCC] [STATES] [GROUPS]     (RUNS=3: runs per case, median)
+#
+# KEEP=DIR keeps the last clone with C++ of the run in DIR/into (the UUIDs are seeded, so two
+# scc binaries' clones can be compared with diff -r).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
@@ -26,7 +29,7 @@ clone_once() {  # PACKAGE_DIR -> seconds
   mapfile -t files < <(find "$pkg" -name '*.scgxml' | sort)
   local start end
   start=$(date +%s.%N)
-  "$scc" clone --prefix Bench --no-caret --into "$into" "${files[@]}" >"$work/clone.log" 2>&1 ||
+  "$scc" clone --prefix Bench --no-caret --uuid-seed 1 --into "$into" "${files[@]}" >"$work/clone.log" 2>&1 ||
     { tail -20 "$work/clone.log"; exit 1; }
   end=$(date +%s.%N)
   python3 -c "print(f'{$end - $start:.3f}')"
@@ -39,3 +42,6 @@ for kind in xml code; do
   for ((i = 0; i < runs; ++i)); do times+=("$(clone_once "$work/$kind")"); done
   echo "clone ($kind): median $(median "${times[@]}") s of ${times[*]} s; $(tail -1 "$work/clone.log")"
 done
+if [[ -n ${KEEP:-} ]]; then
+  rm -rf "$KEEP/into" && mkdir -p "$KEEP" && cp -r "$work/into" "$KEEP/into"
+fi

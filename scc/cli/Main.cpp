@@ -286,7 +286,8 @@ int main(int argc, char** argv) {
       ->type_name("N");
   cmdClone
       ->add_option("-j,--jobs", clone.jobs,
-                   "Parse this many C++ files at once (default: one per core)")
+                   "Parse this many C++ translation units at once (default: one per core; a "
+                   "group's .cpp files are one unit where that cannot change their meaning)")
       ->type_name("N");
   cmdClone->add_option("GROUP", clone.groups, "Group name, or group file (*.scgxml)")->required();
 

@@ -5,7 +5,7 @@ find_package(LLVM 19.1 CONFIG REQUIRED HINTS /usr/lib/llvm-19/lib/cmake/llvm)
 find_package(Clang 19.1 CONFIG REQUIRED HINTS /usr/lib/llvm-19/lib/cmake/clang)
 
 add_library(scc_tooling MODULE ToolingEntry.cpp ClangRunner.cpp GroupRenamer.cpp RenameRules.cpp
-                               LintChecks.cpp RewriteRun.cpp SharedPch.cpp)
+                               LintChecks.cpp RewriteRun.cpp SharedPch.cpp SharedUnitScan.cpp)
 target_include_directories(scc_tooling SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_link_libraries(scc_tooling PRIVATE scc_support clang-cpp LLVM Threads::Threads)
 # Clang needs its own builtin headers (stddef.h, ...) whatever compiler the flags came from.

@@ -82,8 +82,10 @@ FileParser::FileParser(const RunSpec& spec, std::vector<std::string> extraArgs)
         spec.compileCommandsDir.string(), error);
   }
   db_ = std::make_unique<FallbackDatabase>(std::move(build), spec.compileArgs);
-  extraArgs_.insert(extraArgs_.begin(),
-                    {"-resource-dir=" SCC_CLANG_RESOURCE_DIR, "-Wno-unknown-warning-option"});
+  // -fno-caret-diagnostics: not even Clang's "1 error generated." line, which would be printed
+  // for a group's shared unit that does not compile (its files are then parsed one by one).
+  extraArgs_.insert(extraArgs_.begin(), {"-resource-dir=" SCC_CLANG_RESOURCE_DIR,
+                                         "-Wno-unknown-warning-option", "-fno-caret-diagnostics"});
 }
 
 FileParser::~FileParser() = default;
@@ -105,6 +107,7 @@ std::optional<ParseFailure> FileParser::parse(const fs::path& file, const Action
       extraArgs_, clang::tooling::ArgumentInsertPosition::END));
   FirstErrorConsumer errors;
   tool.setDiagnosticConsumer(&errors);
+  tool.setPrintErrorMessage(false);  // the failure is the caller's to report
   Factory factory(make);
   int status = tool.run(&factory);
   if (errors.failure) return errors.failure;

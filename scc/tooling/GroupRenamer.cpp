@@ -14,6 +14,8 @@
 #include <map>
 #include <vector>
 
+#include "scc/tooling/RealPath.h"
+
 namespace scc::tooling {
 namespace {
 
@@ -57,8 +59,7 @@ class Editor {
     if (!added) return it->second;
     auto entry = sm_.getFileEntryRefForID(fid);
     if (!entry) return it->second;
-    std::error_code ec;
-    std::string path = std::filesystem::weakly_canonical(entry->getName().str(), ec).string();
+    std::string path = realPath(entry->getName().str());
     if (result_.files->contains(path)) it->second = std::move(path);
     return it->second;
   }

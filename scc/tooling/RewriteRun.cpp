@@ -6,18 +6,16 @@
 #include <optional>
 #include <thread>
 
+#include "scc/support/Files.h"
+#include "scc/tooling/RealPath.h"
 #include "scc/tooling/RenameRules.h"
 #include "scc/tooling/SharedPch.h"
+#include "scc/tooling/SharedUnitScan.h"
 
 namespace scc::tooling {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string realPath(const fs::path& p) {
-  std::error_code ec;
-  return fs::weakly_canonical(p, ec).string();
-}
 
 bool isHeader(const fs::path& p) {
   const fs::path e = p.extension();
@@ -40,9 +38,11 @@ void forEachParallel(std::size_t n, unsigned threads,
   worker();
 }
 
+// One parse: a file on its own, or a group's shared unit (`unit`, which includes `indices`).
 struct Task {
   std::size_t job = 0;
-  std::size_t index = 0;  // in job.files
+  std::vector<std::size_t> indices;  // in job.files
+  fs::path unit;
 };
 
 struct Outcome {
@@ -56,9 +56,9 @@ class EditFinder {
       : jobs_(jobs), options_(options), out_(jobs.size()) {
     std::vector<std::string> pchArgs;
     if (!options.sharedHeaders.empty()) {
-      std::string error;  // without it every file is parsed in full: slower, not different
-      if (auto pch =
-              buildSharedPch(options.sharedHeaders, options.sharedArgs, options.scratchDir, error))
+      // Without it every file is parsed in full: slower, not different (said once).
+      if (auto pch = buildSharedPch(options.sharedHeaders, options.sharedArgs, options.scratchDir,
+                                    pchError_))
         pchArgs = {"-include-pch", pch->string()};
     }
     for (const RewriteJob& job : jobs) {
@@ -73,15 +73,36 @@ class EditFinder {
     }
   }
 
-  std::vector<JobEdits> run() {
+  std::vector<JobEdits> run(std::string& pchError) {
+    pchError = pchError_;
     std::vector<Task> sources, headers;
     for (std::size_t j = 0; j < jobs_.size(); ++j) {
-      for (std::size_t i = 0; i < jobs_[j].files.size(); ++i)
-        (isHeader(jobs_[j].files[i]) ? headers : sources).push_back({j, i});
+      const std::vector<fs::path>& files = jobs_[j].files;
+      std::vector<bool> shared = filesThatMayShareUnit(files, rules_[j]);
+      Task unit{j, {}, options_.scratchDir / ("scc-unit-" + std::to_string(j) + ".cpp")};
+      for (std::size_t i = 0; i < files.size(); ++i) {
+        if (shared[i]) {
+          unit.indices.push_back(i);
+        } else {
+          (isHeader(files[i]) ? headers : sources).push_back({j, {i}, {}});
+        }
+      }
+      if (unit.indices.size() == 1) sources.push_back({j, unit.indices, {}});
+      if (unit.indices.size() > 1) {
+        if (writeUnit(unit)) {
+          sources.insert(sources.begin(), std::move(unit));  // the longest parses first
+        } else {
+          for (std::size_t i : unit.indices)
+            sources.push_back({j, {i}, {}});
+        }
+      }
     }
-    parse(sources);
+    // A unit that does not compile (two files define the same helper, ...) is parsed again
+    // file by file, which is how a user's build compiles them.
+    std::vector<Task> alone = parse(sources);
+    parse(alone);
     std::erase_if(headers, [&](const Task& t) {
-      return out_[t.job].result.entered.contains(realPath(jobs_[t.job].files[t.index]));
+      return out_[t.job].result.entered.contains(realPath(jobs_[t.job].files[t.indices[0]]));
     });
     parse(headers);
     for (JobEdits& j : out_)
@@ -90,33 +111,54 @@ class EditFinder {
   }
 
  private:
-  void parse(const std::vector<Task>& tasks) {
+  // The group's shared unit: its files by absolute path, so that each keeps its own file ID
+  // (and the edits their offsets in it).
+  bool writeUnit(const Task& unit) const {
+    if (options_.scratchDir.empty()) return false;
+    std::string text = "// scc clone: the files of one group, parsed as one translation unit.\n";
+    for (std::size_t i : unit.indices)
+      text += "#include \"" + fs::absolute(jobs_[unit.job].files[i]).string() + "\"\n";
+    std::string error;
+    return writeFileIfChanged(unit.unit, text, error);
+  }
+
+  // Parses the tasks; returns the files of the shared units that did not compile, one task
+  // each, still to parse.
+  std::vector<Task> parse(const std::vector<Task>& tasks) {
     std::vector<Outcome> outcomes(tasks.size());
     forEachParallel(tasks.size(), std::max(1u, options_.threads),
                     [&](std::size_t i, clang::FileManager* files) {
                       const Task& t = tasks[i];
                       if (!withPch_.empty()) {
                         outcomes[i] = attempt(*withPch_[t.job], t, files);
-                        if (!outcomes[i].failure) return;
+                        if (!outcomes[i].failure || !t.unit.empty()) return;
                       }
                       outcomes[i] = attempt(*plain_[t.job], t, files);
                     });
-    for (std::size_t i = 0; i < tasks.size(); ++i)
-      merge(tasks[i], std::move(outcomes[i]));
+    std::vector<Task> again;
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      if (!tasks[i].unit.empty() && outcomes[i].failure) {
+        for (std::size_t f : tasks[i].indices)
+          again.push_back({tasks[i].job, {f}, {}});
+      } else {
+        merge(tasks[i], std::move(outcomes[i]));
+      }
+    }
+    return again;
   }
 
   Outcome attempt(const FileParser& parser, const Task& t, clang::FileManager* files) const {
     Outcome o;
     o.result.files = files_[t.job];
     const RenameRules& rules = rules_[t.job];
-    o.failure = parser.parse(
-        jobs_[t.job].files[t.index], [&] { return makeRenameAction(rules, o.result); }, files);
+    const fs::path& file = t.unit.empty() ? jobs_[t.job].files[t.indices.front()] : t.unit;
+    o.failure = parser.parse(file, [&] { return makeRenameAction(rules, o.result); }, files);
     return o;
   }
 
   void merge(const Task& t, Outcome o) {
     JobEdits& j = out_[t.job];
-    if (o.failure) j.failures.emplace(t.index, std::move(*o.failure));
+    if (o.failure) j.failures.emplace(t.indices.front(), std::move(*o.failure));
     for (auto& [file, edits] : o.result.edits)
       j.result.edits[file].merge(edits);
     j.result.inMacros.merge(o.result.inMacros);
@@ -125,6 +167,7 @@ class EditFinder {
 
   const std::vector<RewriteJob>& jobs_;
   const RewriteOptions& options_;
+  std::string pchError_;
   std::vector<JobEdits> out_;
   std::vector<std::shared_ptr<const std::set<std::string>>> files_;
   std::vector<RenameRules> rules_;
@@ -133,9 +176,9 @@ class EditFinder {
 
 }  // namespace
 
-std::vector<JobEdits> findEdits(const std::vector<RewriteJob>& jobs,
-                                const RewriteOptions& options) {
-  return EditFinder(jobs, options).run();
+std::vector<JobEdits> findEdits(const std::vector<RewriteJob>& jobs, const RewriteOptions& options,
+                                std::string& pchError) {
+  return EditFinder(jobs, options).run(pchError);
 }
 
 }  // namespace scc::tooling

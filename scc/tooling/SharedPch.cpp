@@ -37,7 +37,11 @@ std::optional<fs::path> buildSharedPch(const std::vector<std::string>& headers,
   for (const std::string& h : headers)
     text += "#include <" + h + ">\n";
   if (!writeFileIfChanged(source, text, error)) return std::nullopt;
-  RunSpec spec{{source}, args, {}};
+  // Template instantiations the headers need are done once, in the PCH, instead of at the end
+  // of every translation unit that uses it (most of an otherwise empty unit's time).
+  std::vector<std::string> pchArgs = args;
+  pchArgs.emplace_back("-fpch-instantiate-templates");
+  RunSpec spec{{source}, pchArgs, {}};
   FileParser parser(spec, {});
   auto failure =
       parser.parse(source, [&] { return std::make_unique<PchAction>(pch.string()); }, nullptr);

@@ -1,10 +1,12 @@
 // The implementation behind scc_tooling_create(): clone's rewriting and lint.
 #include <clang/Tooling/Core/Replacement.h>
+#include <llvm/Support/raw_ostream.h>
 
 #include "scc/support/Files.h"
 #include "scc/tooling/ClangRunner.h"
 #include "scc/tooling/GroupRenamer.h"
 #include "scc/tooling/LintChecks.h"
+#include "scc/tooling/RealPath.h"
 #include "scc/tooling/RewriteRun.h"
 #include "scc/tooling/Tooling.h"
 
@@ -13,17 +15,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string realPath(const fs::path& p) {
-  std::error_code ec;
-  return fs::weakly_canonical(p, ec).string();
-}
-
 class ToolingImpl : public Tooling {
  public:
   std::map<fs::path, std::string> rewrite(const std::vector<RewriteJob>& jobs,
                                           const RewriteOptions& options, SourceManager& sources,
                                           DiagnosticEngine& diags) override {
-    std::vector<JobEdits> found = findEdits(jobs, options);
+    std::string pchError;
+    std::vector<JobEdits> found = findEdits(jobs, options, pchError);
+    if (!pchError.empty()) {
+      // Nothing is wrong with the user's code, but the clone takes far longer: say why, once.
+      llvm::errs() << "scc clone: note: the precompiled header of " << options.sharedHeaders.front()
+                   << " could not be built, so every file is parsed without it (slower): "
+                   << pchError << "\n";
+    }
     std::map<fs::path, std::string> out;
     for (std::size_t j = 0; j < jobs.size(); ++j) {
       for (const auto& [index, failure] : found[j].failures)
