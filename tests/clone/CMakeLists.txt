@@ -7,6 +7,16 @@ if(SCC_WITH_TOOLING)
   set_tests_properties(clone.user-code-builds-and-runs PROPERTIES LABELS "clone;gen" TIMEOUT 900)
 endif()
 
+# Figure 8 on the simulated robots: PlaceObject on ARMAR, cloned for the iCub (ICubHandGroup
+# reused), built, and the same test case run on the iCub, checked on the cube's final pose.
+# The cloned skill groups have C++ user code, which only the Clang tooling rewrites.
+if(SCC_WITH_TOOLING AND SCC_WITH_SIM)
+  add_test(NAME clone.fig8-on-robots
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fig8-on-robots.sh $<TARGET_FILE:scc>
+                   $<TARGET_FILE:scc_runtime> ${PROJECT_SOURCE_DIR} ${SCC_EXAMPLE_PLUGIN_DIR})
+  set_tests_properties(clone.fig8-on-robots PROPERTIES LABELS "clone;sim" TIMEOUT 900)
+endif()
+
 # Unit tests of the name rules behind scc clone: Configuration keys (scc_clone) and the rename
 # rules of the C++ rewriting (RenameRules.cpp needs no Clang, so it is compiled in directly).
 add_executable(scc_clone_unit_tests unit/ConfigurationKeysTest.cpp unit/RenameRulesTest.cpp

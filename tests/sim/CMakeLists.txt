@@ -41,6 +41,12 @@ foreach(skill move-joints-velocity look-to armar-pick-and-place)
   set_tests_properties(sim.${skill} PROPERTIES LABELS sim TIMEOUT 180)
 endforeach()
 
+# GraspObject / PlaceObject on the iCub with the profile ICubSimulation (PickAndPlace to two places,
+# a place and a cube out of reach), checked on the sim's object pose.
+add_test(NAME sim.icub-pick-and-place
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/icub-pick-and-place.sh $<TARGET_FILE:scc> ${PROJECT_SOURCE_DIR} ${SCC_EXAMPLE_PLUGIN_DIR})
+set_tests_properties(sim.icub-pick-and-place PROPERTIES LABELS sim TIMEOUT 180)
+
 # VisualServo on the iCub (to a still and to a pushed cube, a timeout, an unknown object), and the
 # reactive grasp of paper figure 14 checked on its trace.
 add_test(NAME sim.visual-servo

@@ -4,14 +4,17 @@
 		<Parameter name="chain" type="::armarx::StringVariantData" docType="string" optional="no">
 			<Description>The arm's kinematic chain</Description>
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"Arm"}}' docValue="Arm"/>
+			<DefaultValue profile="ICubSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"RightArm"}}' docValue="RightArm"/>
 		</Parameter>
 		<Parameter name="graspOffset" type="::armarx::Vector3Base" docType="Vector3" optional="no">
 			<Description>TCP relative to the object's centre when grasped (mm)</Description>
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::Vector3Base","value":{"x":0,"y":0,"z":0}}}' docValue="(0, 0, 0)"/>
+			<DefaultValue profile="ICubSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::Vector3Base","value":{"x":-15,"y":-10,"z":19}}}' docValue="(-15, -10, 19)"/>
 		</Parameter>
 		<Parameter name="hand" type="::armarx::StringVariantData" docType="string" optional="no">
 			<Description>The hand that grasps it</Description>
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"Gripper"}}' docValue="Gripper"/>
+			<DefaultValue profile="ICubSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"RightHand"}}' docValue="RightHand"/>
 		</Parameter>
 		<Parameter name="object" type="::armarx::StringVariantData" docType="string" optional="no">
 			<Description>The object to move</Description>
@@ -20,6 +23,7 @@
 		<Parameter name="orientation" type="::armarx::BoolVariantData" docType="bool" optional="no">
 			<Description>Control the TCP's orientation too (the YouBot's 5-DOF arm: no)</Description>
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::BoolVariantData","value":false}}' docValue="false"/>
+			<DefaultValue profile="ICubSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::BoolVariantData","value":false}}' docValue="false"/>
 		</Parameter>
 		<Parameter name="place" type="::armarx::Vector3Base" docType="Vector3" optional="no">
 			<Description>Where the object's centre goes (mm, global): on the table, 260 mm from the first joint turned by -0.5 rad</Description>

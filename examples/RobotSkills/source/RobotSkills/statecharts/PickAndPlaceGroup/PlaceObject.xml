@@ -9,21 +9,25 @@
 			<Description>The kinematic chain whose TCP moves (robot side file)</Description>
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"HipLeftArm"}}' docValue="HipLeftArm"/>
 			<DefaultValue profile="YouBotSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"Arm"}}' docValue="Arm"/>
+			<DefaultValue profile="ICubSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"RightArm"}}' docValue="RightArm"/>
 		</Parameter>
 		<Parameter name="graspOffset" type="::armarx::Vector3Base" docType="Vector3" optional="no">
 			<Description>TCP position relative to the object's centre when grasped (mm, global frame)</Description>
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::Vector3Base","value":{"x":0,"y":0,"z":20}}}' docValue="(0, 0, 20)"/>
 			<DefaultValue profile="YouBotSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::Vector3Base","value":{"x":0,"y":0,"z":0}}}' docValue="(0, 0, 0)"/>
+			<DefaultValue profile="ICubSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::Vector3Base","value":{"x":-15,"y":-10,"z":19}}}' docValue="(-15, -10, 19)"/>
 		</Parameter>
 		<Parameter name="hand" type="::armarx::StringVariantData" docType="string" optional="no">
 			<Description>The hand on that chain</Description>
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"LeftHand"}}' docValue="LeftHand"/>
 			<DefaultValue profile="YouBotSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"Gripper"}}' docValue="Gripper"/>
+			<DefaultValue profile="ICubSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"RightHand"}}' docValue="RightHand"/>
 		</Parameter>
 		<Parameter name="orientation" type="::armarx::BoolVariantData" docType="bool" optional="no">
 			<Description>Also control the TCP's orientation roll/pitch/yaw (false for arms with fewer than 6 joints)</Description>
 			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::BoolVariantData","value":true}}' docValue="true"/>
 			<DefaultValue profile="YouBotSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::BoolVariantData","value":false}}' docValue="false"/>
+			<DefaultValue profile="ICubSimulation" value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::BoolVariantData","value":false}}' docValue="false"/>
 		</Parameter>
 		<Parameter name="pitch" type="::armarx::FloatVariantData" docType="float" optional="no">
 			<Description>TCP orientation while grasping, global frame (rad); -1.5708: the hand points forward (side grasp)</Description>
