@@ -17,11 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool isHeader(const fs::path& p) {
-  const fs::path e = p.extension();
-  return e == ".h" || e == ".hh" || e == ".hpp" || e == ".hxx";
-}
-
 // Calls work(i, files) for i in [0, n) on up to `threads` threads, each with its own
 // FileManager (Clang's objects are not shared between threads).
 void forEachParallel(std::size_t n, unsigned threads,
@@ -84,7 +79,7 @@ class EditFinder {
         if (shared[i]) {
           unit.indices.push_back(i);
         } else {
-          (isHeader(files[i]) ? headers : sources).push_back({j, {i}, {}});
+          (isHeaderFile(files[i]) ? headers : sources).push_back({j, {i}, {}});
         }
       }
       if (unit.indices.size() == 1) sources.push_back({j, unit.indices, {}});

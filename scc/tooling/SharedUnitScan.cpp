@@ -35,11 +35,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool isHeader(const fs::path& p) {
-  const fs::path e = p.extension();
-  return e == ".h" || e == ".hh" || e == ".hpp" || e == ".hxx";
-}
-
 struct Token {
   clang::tok::TokenKind kind;
   llvm::StringRef text;  // raw identifiers and keywords only
@@ -189,7 +184,7 @@ std::vector<bool> filesThatMayShareUnit(const std::vector<fs::path>& files,
     auto text = readFile(files[i], error);
     if (!text) continue;  // its parse on its own reports it
     FileScan scan = lexFile(*text);
-    bool header = isHeader(files[i]);
+    bool header = isHeaderFile(files[i]);
     ok[i] = directivesKeepToThemselves(scan.directives, header) &&
             ScopeChecker(scan.tokens, rules).ok();
     includes[i] = std::move(scan.includes);
@@ -202,7 +197,7 @@ std::vector<bool> filesThatMayShareUnit(const std::vector<fs::path>& files,
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = 0; i < files.size(); ++i) {
-      if (!isHeader(files[i]) || !headerOk[files[i].filename().string()]) continue;
+      if (!isHeaderFile(files[i]) || !headerOk[files[i].filename().string()]) continue;
       for (const std::string& inc : includes[i]) {
         auto it = headerOk.find(inc);
         if (it != headerOk.end() && !it->second) {
@@ -214,7 +209,7 @@ std::vector<bool> filesThatMayShareUnit(const std::vector<fs::path>& files,
     }
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
-    if (isHeader(files[i])) {
+    if (isHeaderFile(files[i])) {
       ok[i] = false;
       continue;
     }

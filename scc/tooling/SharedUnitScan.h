@@ -12,6 +12,12 @@
 
 namespace scc::tooling {
 
+// A C++ header by its extension (.h, .hh, .hpp, .hxx).
+inline bool isHeaderFile(const std::filesystem::path& p) {
+  const std::filesystem::path e = p.extension();
+  return e == ".h" || e == ".hh" || e == ".hpp" || e == ".hxx";
+}
+
 // One flag per file of `files` (a group's C++ files): true for a .cpp that may share the
 // group's translation unit; always false for a header.
 std::vector<bool> filesThatMayShareUnit(const std::vector<std::filesystem::path>& files,

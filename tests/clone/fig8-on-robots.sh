@@ -26,24 +26,7 @@ fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
 # placed NAME X Y Z: NAME.out shows a run that ended in Success with the cube grasped, released
 # and at (X, Y, Z) mm within 15 mm.
 placed() {
-  python3 - "$work/$1.out" "$2" "$3" "$4" <<'PY'
-import math, re, sys
-out = open(sys.argv[1]).read()
-target = tuple(float(v) for v in sys.argv[2:5])
-def check(ok, what):
-    if not ok:
-        print("FAIL:", what, file=sys.stderr)
-        sys.exit(1)
-check(re.search(r"^end state: Success$", out, re.M), "the run ends in Success")
-check(re.search(r"^sim: t=[0-9.]+ s: \w+ grasped cube", out, re.M), "the sim logged the grasp")
-check(re.search(r"^sim: t=[0-9.]+ s: \w+ released cube", out, re.M), "the sim logged the release")
-m = re.search(r"^sim: object cube at \(([-0-9.]+), ([-0-9.]+), ([-0-9.]+)\) mm", out, re.M)
-check(m, "the sim reports the cube")
-at = tuple(float(v) for v in m.groups())
-d = math.dist(at, target)
-check(d < 15, "cube at (%.1f, %.1f, %.1f) mm, %.1f mm from its place on the mat" % (*at, d))
-print("cube at (%.1f, %.1f, %.1f) mm, %.1f mm from its place on the mat" % (*at, d))
-PY
+  python3 "$src/tests/sim/object-placed.py" "$work/$1.out" "$2" "$3" "$4" "its place on the mat"
 }
 # run NAME SCENE PROFILE GROUP [scc run arguments]: PlaceObject of GROUP on SCENE.
 run() {

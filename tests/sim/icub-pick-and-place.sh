@@ -23,24 +23,7 @@ place() {
   "$scc" run --scene "$scene" "${sim[@]}" "$group" PickAndPlace -i 'object="cube"' \
     -i "place={\"x\":$2,\"y\":$3,\"z\":$4}" >"$tmp/$name.out" 2>&1 || rc=$?
   if [[ $rc -ne 0 ]]; then fail "$name: exit status $rc"$'\n'"$(cat "$tmp/$name.out")"; return; fi
-  if python3 - "$tmp/$name.out" "$2" "$3" "$4" <<'PY'; then
-import math, re, sys
-out = open(sys.argv[1]).read()
-target = tuple(float(v) for v in sys.argv[2:5])
-def check(ok, what):
-    if not ok:
-        print("FAIL:", what, file=sys.stderr)
-        sys.exit(1)
-check(re.search(r"^end state: Success$", out, re.M), "the run ends in Success")
-check(re.search(r"^sim: t=[0-9.]+ s: RightHand grasped cube", out, re.M), "the sim logged the grasp")
-check(re.search(r"^sim: t=[0-9.]+ s: RightHand released cube", out, re.M), "the sim logged the release")
-m = re.search(r"^sim: object cube at \(([-0-9.]+), ([-0-9.]+), ([-0-9.]+)\) mm", out, re.M)
-check(m, "the sim reports the cube")
-at = tuple(float(v) for v in m.groups())
-d = math.dist(at, target)
-check(d < 15, "cube at (%.1f, %.1f, %.1f) mm, %.1f mm from the place" % (*at, d))
-print("cube at (%.1f, %.1f, %.1f) mm, %.1f mm from the place" % (*at, d))
-PY
+  if python3 "$src/tests/sim/object-placed.py" "$tmp/$name.out" "$2" "$3" "$4" "the place" RightHand; then
     echo "ok: $name"
   else
     cat "$tmp/$name.out" >&2
