@@ -19,22 +19,33 @@ double millisSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
-// Holds a level's process lock for the current thread (top-down acquisition only).
+// Holds a level's process lock for the current thread (top-down acquisition only). A poster
+// that finds the level locked leaves its event queued for the holder (see post()), so on
+// release the holder defers a drain of a non-empty queue to its outermost call, which drains
+// at depth 0 (start(), stop(), post()). Without it an event posted while the level was held
+// here, not processed, would wait for the next post to that level, maybe for ever.
 class LevelLock {
  public:
-  explicit LevelLock(Level& level) : level_(level) {
+  LevelLock(Statechart& chart, Level& level, Instance* parent)
+      : chart_(chart), level_(level), parent_(parent) {
     level_.processMutex.lock();
     ++dispatchState().depth;
   }
   ~LevelLock() {
-    --dispatchState().depth;
+    DispatchState& ds = dispatchState();
+    --ds.depth;
     level_.processMutex.unlock();
+    // seq_cst, as in post(): the poster stores the count, then tries the lock.
+    if (level_.queued.load(std::memory_order_seq_cst) != 0)
+      ds.pending.push_back({&chart_, &level_, parent_});
   }
   LevelLock(const LevelLock&) = delete;
   LevelLock& operator=(const LevelLock&) = delete;
 
  private:
+  Statechart& chart_;
   Level& level_;
+  Instance* parent_;
 };
 
 // Locks an instance's parameters when a run() thread may touch them.
@@ -94,7 +105,7 @@ Level& Statechart::levelOf(const Instance& source) {
 void Statechart::start(const std::vector<std::pair<std::string, Value>>& inputs) {
   started_ = std::chrono::steady_clock::now();
   {
-    LevelLock lock(top_);
+    LevelLock lock(*this, top_, nullptr);
     Instance& r = *root_;
     r.nextInputs.reset();
     std::string error;
@@ -140,27 +151,32 @@ RunResult Statechart::wait(std::optional<std::chrono::milliseconds> timeout) {
 void Statechart::stop(RunResult::Outcome why) {
   DispatchState& ds = dispatchState();
   InsideChart inside(ds, this);  // for ~Statechart: it may drain below
+  bool over = false;
   {
-    LevelLock lock(top_);
+    LevelLock lock(*this, top_, nullptr);
     {
       std::lock_guard guard(resultMutex_);
-      if (result_) return;
+      over = result_.has_value();
     }
-    if (root_->active.load()) {
-      leave(*root_, true);
-      resetParameters(*root_);
+    if (!over) {
+      if (root_->active.load()) {
+        leave(*root_, true);
+        resetParameters(*root_);
+      }
+      RunResult r;
+      r.outcome = why;
+      r.reason = why == RunResult::Outcome::TimedOut ? "the run timed out" : "the run was stopped";
+      r.durationMs = millisSince(started_);
+      std::lock_guard guard(resultMutex_);
+      result_ = std::move(r);
     }
-    RunResult r;
-    r.outcome = why;
-    r.reason = why == RunResult::Outcome::TimedOut ? "the run timed out" : "the run was stopped";
-    r.durationMs = millisSince(started_);
-    std::lock_guard guard(resultMutex_);
-    result_ = std::move(r);
   }
-  resultChanged_.notify_all();
-  timers_.clear();
-  // leave() may have deferred the stale events of the levels it broke (they are dropped now);
-  // a caller inside post() drains them itself.
+  if (!over) {
+    resultChanged_.notify_all();
+    timers_.clear();
+  }
+  // The levels' locks may have deferred stale events (they are dropped now); a caller inside
+  // post() drains them itself.
   if (ds.depth == 0) drainPending();
 }
 
@@ -427,11 +443,16 @@ bool Statechart::postToActiveSubstate(std::string_view name, EventParameters par
   if (!id || !r.level) return false;
   Event e;
   {
-    LevelLock lock(*r.level);
+    LevelLock lock(*this, *r.level, &r);
     Instance* child = r.activeChildInstance();
-    if (child == nullptr || !r.active.load(std::memory_order_acquire)) return false;
-    e.source = child;
-    e.generation = child->generation.load(std::memory_order_acquire);
+    if (child != nullptr && r.active.load(std::memory_order_acquire)) {
+      e.source = child;
+      e.generation = child->generation.load(std::memory_order_acquire);
+    }
+  }
+  if (e.source == nullptr) {
+    if (dispatchState().depth == 0) drainPending();  // what the lock deferred
+    return false;
   }
   e.id = *id;
   e.params = std::move(params);
@@ -556,7 +577,7 @@ void Statechart::enterChildren(Instance& i) {
   const StateSpec& spec = i.spec;
   Level& level = *i.level;
   {
-    LevelLock lock(level);
+    LevelLock lock(*this, level, &i);
     if (spec.start == kNone) return;
     const SubstateSpec& sub = spec.substates[spec.start];
     if (sub.kind == SubstateKind::End) {
@@ -577,9 +598,7 @@ void Statechart::enterChildren(Instance& i) {
     }
     i.activeChild = spec.start;
     enter(first, error, spec.startInputsProven);
-  }
-  // Events the children raised while entering wait in this level's queue.
-  dispatchState().pending.push_back({this, &level, &i});
+  }  // events the children raised while entering wait in the queue: the lock defers them
 }
 
 void Statechart::startRun(Instance& i, std::uint64_t g) {
@@ -603,18 +622,14 @@ void Statechart::leave(Instance& i, bool broken) {
   if (!i.active.load(std::memory_order_acquire)) return;
   // Leaf first: break the active substate (and its substates) before this state's own exit.
   if (i.level) {
-    {
-      LevelLock lock(*i.level);
-      if (Instance* child = i.activeChildInstance()) {
-        leave(*child, true);
-        resetParameters(*child);
-        i.activeChild = kNone;
-      }
+    // Events a poster left queued meanwhile are stale now: the deferred drain drops and
+    // counts them.
+    LevelLock lock(*this, *i.level, &i);
+    if (Instance* child = i.activeChildInstance()) {
+      leave(*child, true);
+      resetParameters(*child);
+      i.activeChild = kNone;
     }
-    // A poster that found the level locked left its event queued for us (see post()): it is
-    // stale now, and processing it later drops and counts it.
-    if (i.level->queued.load(std::memory_order_seq_cst) != 0)
-      dispatchState().pending.push_back({this, i.level.get(), &i});
   }
   i.active.store(false, std::memory_order_release);  // run() sees isRunningTaskStopped()
   if (i.spec.plainLeaf && remote_ == nullptr) {      // no phases to run, no conditions to remove
