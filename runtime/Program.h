@@ -123,6 +123,10 @@ struct StateSpec {
   // No user class, substates, timeout or conditions, and not dynamic: entering and leaving it
   // only sets its parameters and its active flag (set by the builder once the state is built).
   bool plainLeaf = false;
+  // It has locals or outputs; some of them have defaults (both set by the builder): the short
+  // path between plain leaves skips the tables that are empty.
+  bool hasLocalsOrOutputs = false;
+  bool hasLocalOrOutputDefaults = false;
 
   [[nodiscard]] bool hasSubstates() const { return !substates.empty(); }
 };

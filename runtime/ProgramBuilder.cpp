@@ -270,6 +270,11 @@ private:
   static void markPlainLeaf(StateSpec& spec) {
     spec.plainLeaf = !spec.dynamic && spec.factory == nullptr && !spec.hasRun && spec.substates.empty() &&
                      !spec.timeout && spec.conditions.empty();
+    spec.hasLocalsOrOutputs = !spec.locals.params.empty() || !spec.outputs.params.empty();
+    auto hasDefault = [](const ParamSpec& p) { return p.defaultValue.has_value(); };
+    spec.hasLocalOrOutputDefaults =
+        std::any_of(spec.locals.params.begin(), spec.locals.params.end(), hasDefault) ||
+        std::any_of(spec.outputs.params.begin(), spec.outputs.params.end(), hasDefault);
   }
 
   static void markTransitionsBetweenPlainLeaves(StateSpec& spec) {

@@ -323,7 +323,7 @@ void Statechart::processTop(Event& e) {
   result.event = program_->eventName(e.id);
   result.endState = e.endState != kNone ? r.spec.substates[e.endState].name : result.event;
   result.outcome = e.id == kFailure ? RunResult::Outcome::Failed : RunResult::Outcome::Finished;
-  result.reason = e.reason;
+  result.reason = e.reason();
   if (result.reason.empty() && e.id == kFailure) {
     result.reason =
         "'" + r.path + "' reached its end state '" + result.endState + "', whose event is Failure";
@@ -349,13 +349,13 @@ void Statechart::unhandledFailure(Instance& parent, Instance& source, const Even
   leave(source, false);
   resetParameters(source);
   parent.activeChild = kNone;
-  std::string reason = e.reason.empty() ? "'" + source.path + "' failed" : e.reason;
+  std::string reason = e.reason().empty() ? "'" + source.path + "' failed" : e.reason();
   if (trace_ != nullptr) trace_->note("failure.propagated", parent.path, reason);
   Event up;
   up.id = kFailure;
   up.source = &parent;
   up.generation = parent.generation.load(std::memory_order_relaxed);
-  up.reason = std::move(reason);
+  up.setReason(std::move(reason));
   post(std::move(up));
 }
 
@@ -364,7 +364,7 @@ inline __attribute__((always_inline)) void Statechart::takeTransition(Instance& 
                                                                       Instance& source,
                                                                       const TransitionSpec& t,
                                                                       const Event& e) {
-  if (t.betweenPlainLeaves && trace_ == nullptr && remote_ == nullptr) {
+  if (t.betweenPlainLeaves && plainPath_) {
     plainLeafTransition(parent, source, t, e);
     return;
   }
@@ -394,12 +394,12 @@ inline __attribute__((always_inline)) void Statechart::takeTransition(Instance& 
     up.endState = t.to;
     if (!error.empty()) {
       up.id = kFailure;
-      up.reason = error;
-    } else if (e.id == kFailure && !e.reason.empty()) {
+      up.setReason(error);
+    } else if (e.id == kFailure && !e.reason().empty()) {
       // A substate's failure was handled by ending here: say why, so that a composite skill
       // that fails reports what failed inside it, level by level.
-      up.reason =
-          "'" + parent.path + "' reached its end state '" + target.name + "' after: " + e.reason;
+      up.setReason("'" + parent.path + "' reached its end state '" + target.name +
+                   "' after: " + e.reason());
     }
     post(std::move(up));
     return;
@@ -418,20 +418,23 @@ inline __attribute__((always_inline)) void Statechart::plainLeafTransition(Insta
                                                                            const Event& e) {
   source.active.store(false, std::memory_order_release);
   Instance& next = parent.child(t.to);
-  std::string error;  // stays empty: the builder proved that these copies cannot fail
   {
     ParamGuard parentGuard(parent);
-    copy(t.toLocal, parent, &source, &e, parent.locals, error);
-    copy(t.toOutput, parent, &source, &e, parent.outputs, error);
-    copy<true>(t.intoTarget, parent, &source, &e, next.nextInputs, error);
+    copyProven(t.toLocal, parent, source, e, parent.locals);
+    copyProven(t.toOutput, parent, source, e, parent.outputs);
+    copyProven<true>(t.intoTarget, parent, source, e, next.nextInputs);
   }
   source.inputs.reset();
-  source.locals.reset();
-  source.outputs.reset();
+  if (source.spec.hasLocalsOrOutputs) {
+    source.locals.reset();
+    source.outputs.reset();
+  }
   parent.activeChild = t.to;
   next.inputs.values.swap(next.nextInputs.values);
-  applyDefaults(next.spec.locals, next.locals);
-  applyDefaults(next.spec.outputs, next.outputs);
+  if (next.spec.hasLocalOrOutputDefaults) {
+    applyDefaults(next.spec.locals, next.locals);
+    applyDefaults(next.spec.outputs, next.outputs);
+  }
   next.generation.store(next.generation.load(std::memory_order_relaxed) + 1,
                         std::memory_order_release);
   next.active.store(true, std::memory_order_release);
@@ -455,7 +458,7 @@ bool Statechart::postToActiveSubstate(std::string_view name, EventParameters par
     return false;
   }
   e.id = *id;
-  e.params = std::move(params);
+  e.setParams(std::move(params));
   post(std::move(e));
   return true;
 }
@@ -728,7 +731,7 @@ void Statechart::fail(Instance& i, std::uint64_t g, std::string reason) {
   e.id = kFailure;
   e.source = &i;
   e.generation = g;
-  e.reason = std::move(reason);
+  e.setReason(std::move(reason));
   post(std::move(e));
 }
 
@@ -751,7 +754,7 @@ inline __attribute__((always_inline)) const Value* Statechart::sourceValue(const
     case CopySource::EventParam:
       if (e != nullptr) {
         const std::string& name = program_->name(c.from);
-        for (const auto& [n, v] : e->params) {
+        for (const auto& [n, v] : e->params()) {
           if (n == name) return &v;
         }
       }
@@ -783,6 +786,37 @@ inline bool Statechart::copy(const std::vector<Copy>& copies, Instance& parent, 
     }
   }
   return error.empty();
+}
+
+// copy() for copies that cannot fail (no conversion, no datafield): no error to collect, no
+// slow path to test for, and the sources' tables are read once (writing a value's tag, a char,
+// would make the compiler reload them for every copy).
+template <bool kProven>
+inline void Statechart::copyProven(const std::vector<Copy>& copies, Instance& parent,
+                                   Instance& source, const Event& e, ParamValues& target) {
+  if (copies.empty()) return;
+  static_assert(static_cast<int>(CopySource::ParentInput) == 0 &&
+                static_cast<int>(CopySource::ParentLocal) == 1 &&
+                static_cast<int>(CopySource::SourceOutput) == 2);
+  const Value* const tables[] = {parent.inputs.values.data(), parent.locals.values.data(),
+                                 source.outputs.values.data()};
+  Value* out = target.values.data();
+  for (const Copy& c : copies) {
+    const Value* from = nullptr;
+    if (c.source <= CopySource::SourceOutput) [[likely]] {
+      from = tables[static_cast<int>(c.source)] + c.from;
+    } else {
+      from = sourceValue(c, parent, &source, &e);
+    }
+    if constexpr (kProven) {
+      // Proven (targetInputsProven): the source is set and of the input's own type, the
+      // target's slot is unset (leaving resets it).
+      out[c.to].assignToUnset(*from);
+    } else {
+      if (from == nullptr || !from->isSet()) continue;
+      out[c.to].assign(*from);
+    }
+  }
 }
 
 void Statechart::copySlow(const Copy& c, Instance& parent, Instance* source, const Event* e,

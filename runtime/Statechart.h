@@ -76,11 +76,17 @@ class Statechart {
   Statechart(const Statechart&) = delete;
   Statechart& operator=(const Statechart&) = delete;
 
-  void setTrace(Trace* trace) { trace_ = trace; }
+  void setTrace(Trace* trace) {
+    trace_ = trace;
+    plainPath_ = trace_ == nullptr && remote_ == nullptr;
+  }
   void setDatafieldSource(const DatafieldSource* source) { datafields_ = source; }
   void setConditionService(ConditionService* service) { conditions_ = service; }
   // States of groups that run in other processes are entered through this (see RemoteStates.h).
-  void setRemoteStates(RemoteStates* remote) { remote_ = remote; }
+  void setRemoteStates(RemoteStates* remote) {
+    remote_ = remote;
+    plainPath_ = trace_ == nullptr && remote_ == nullptr;
+  }
   // Where DynamicRemoteStates find their targets (compiled on demand); without a library they
   // fail when entered.
   void setStateLibrary(StateLibrary* library) { library_ = library; }
@@ -152,6 +158,10 @@ class Statechart {
                                    std::string& error);
   [[nodiscard]] const Value* sourceValue(const Copy& c, Instance& parent, Instance* source,
                                          const Event* e) const;
+  // kProven: into the target's inputs, of a transition with targetInputsProven.
+  template <bool kProven = false>
+  [[gnu::always_inline]] void copyProven(const std::vector<Copy>& copies, Instance& parent,
+                                         Instance& source, const Event& e, ParamValues& target);
   void copySlow(const Copy& c, Instance& parent, Instance* source, const Event* e,
                 ParamValues& target, std::string& error);
   void startRun(Instance& i, std::uint64_t generation);
@@ -180,6 +190,7 @@ class Statechart {
   const DatafieldSource* datafields_ = nullptr;
   ConditionService* conditions_ = nullptr;
   RemoteStates* remote_ = nullptr;
+  bool plainPath_ = true;  // no trace, no remote states: plain leaves take the short path
   StateLibrary* library_ = nullptr;
   std::function<void(const RunResult&)> onFinished_;
 

@@ -117,7 +117,7 @@ void Statechart::remoteFinished(Instance& i, std::uint64_t g, const std::string&
   Event e;
   e.source = &i;
   e.generation = g;
-  e.reason = reason;
+  e.setReason(reason);
   {
     std::lock_guard lock(i.paramMutex);
     if (!i.isVisit(g)) return;  // left meanwhile: nothing to report
@@ -134,8 +134,8 @@ void Statechart::remoteFinished(Instance& i, std::uint64_t g, const std::string&
   auto id = program_->findEvent(event);
   e.id = id ? *id : kFailure;
   if (!id)
-    e.reason = "remote state '" + i.path + "' ended with event '" + event +
-               "', which this statechart does not know";
+    e.setReason("remote state '" + i.path + "' ended with event '" + event +
+                "', which this statechart does not know");
   post(std::move(e));
 }
 

@@ -42,10 +42,11 @@ void Trace::write(const std::string& line) {
 void Trace::eventSent(const Event& e) {
   nlohmann::json j{{"t", now()}, {"kind", "event.sent"}, {"event", program_.eventName(e.id)},
                    {"from", e.source->path}, {"visit", e.generation}};
-  if (!e.reason.empty()) j["reason"] = e.reason;
-  if (!e.params.empty()) {
+  if (!e.reason().empty()) j["reason"] = e.reason();
+  if (!e.params().empty()) {
     nlohmann::json p = nlohmann::json::object();
-    for (const auto& [name, value] : e.params) p[name] = nlohmann::json::parse(io::encodePlainValue(value));
+    for (const auto& [name, value] : e.params())
+      p[name] = nlohmann::json::parse(io::encodePlainValue(value));
     j["params"] = p;
   }
   write(j.dump());

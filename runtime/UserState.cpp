@@ -113,7 +113,7 @@ void UserState::sendEventId(EventId event, EventParameters params) {
   e.id = event;
   e.source = instance_;
   e.generation = currentVisit();
-  e.params = std::move(params);
+  e.setParams(std::move(params));
   chart_->post(std::move(e));
 }
 
@@ -124,8 +124,8 @@ void UserState::fail(std::string reason) {
   e.id = kFailure;
   e.source = instance_;
   e.generation = currentVisit();
-  e.params.emplace_back("reason", Value(reason));
-  e.reason = "state '" + instance_->path + "': " + std::move(reason);
+  e.setParams({{"reason", Value(reason)}});
+  e.setReason("state '" + instance_->path + "': " + std::move(reason));
   chart_->post(std::move(e));
 }
 

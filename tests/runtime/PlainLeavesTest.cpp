@@ -30,6 +30,11 @@ class PlainLeaves : public ::testing::Test {
   static const std::int32_t* x(const Instance& i) {
     return i.inputs.values.at(0).get<std::int32_t>();
   }
+  // The int in a one-parameter table (PlainLeaf's local `count`, output `out`), or -100 unset.
+  static std::int32_t defaultOf(const runtime::ParamValues& values) {
+    const std::int32_t* v = values.values.at(0).get<std::int32_t>();
+    return v != nullptr ? *v : -100;
+  }
 
   test::RuntimeHarness h{{test::runtimeData("RuntimeTests")}};
   std::unique_ptr<runtime::Statechart> chart;
@@ -42,19 +47,34 @@ TEST_F(PlainLeaves, MappingsArriveAndTheLeftStateIsReset) {
   ASSERT_NE(x(a), nullptr);
   EXPECT_EQ(*x(a), 1);  // the start state's Value mapping
 
+  for (const runtime::TransitionSpec& t : chart->program().top()->transitions) {
+    if (t.from == 0 && t.to == 1) {
+      EXPECT_TRUE(t.betweenPlainLeaves) << "A -> B takes the short path";
+    }
+  }
+  EXPECT_EQ(defaultOf(a.locals), 5);  // PlainLeaf's local and output defaults
+  EXPECT_EQ(defaultOf(a.outputs), 9);
+  a.outputs.values.at(0) = Value(std::int32_t{42});  // as a visit's own writes would
+
   post(a, "Go");  // A -> B maps the parent's n
   Instance& b = leaf(1);
   EXPECT_FALSE(a.active.load());
   EXPECT_FALSE(a.inputs.values.at(0).isSet()) << "A's input must be reset when A is left";
+  EXPECT_FALSE(a.locals.values.at(0).isSet()) << "A's local must be reset when A is left";
+  EXPECT_FALSE(a.outputs.values.at(0).isSet()) << "A's output must be reset when A is left";
   ASSERT_TRUE(b.active.load());
   ASSERT_NE(x(b), nullptr);
   EXPECT_EQ(*x(b), 7);
+  EXPECT_EQ(defaultOf(b.locals), 5) << "entering B on the short path sets its defaults";
+  EXPECT_EQ(defaultOf(b.outputs), 9);
 
   std::uint64_t visit = b.generation.load();
+  b.locals.values.at(0) = Value(std::int32_t{-1});
   post(b, "Go");  // B -> B: a new visit with the Value mapping
   EXPECT_EQ(b.generation.load(), visit + 1);
   ASSERT_NE(x(b), nullptr);
   EXPECT_EQ(*x(b), 2);
+  EXPECT_EQ(defaultOf(b.locals), 5) << "the new visit does not see the old visit's local";
   EXPECT_FALSE(b.nextInputs.values.at(0).isSet()) << "the staging slots must be left unset";
 
   post(b, "Stop");

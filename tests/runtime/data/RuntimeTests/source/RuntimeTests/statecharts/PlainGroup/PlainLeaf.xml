@@ -3,8 +3,16 @@
 	<InputParameters>
 		<Parameter name="x" type="::armarx::IntVariantData" docType="int" optional="no"/>
 	</InputParameters>
-	<OutputParameters/>
-	<LocalParameters/>
+	<OutputParameters>
+		<Parameter name="out" type="::armarx::IntVariantData" docType="int" optional="yes">
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::IntVariantData","value":9}}' docValue="9"/>
+		</Parameter>
+	</OutputParameters>
+	<LocalParameters>
+		<Parameter name="count" type="::armarx::IntVariantData" docType="int" optional="yes">
+			<DefaultValue value='{"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::IntVariantData","value":5}}' docValue="5"/>
+		</Parameter>
+	</LocalParameters>
 	<Substates/>
 	<Events>
 		<Event name="Go"/>
