@@ -15,6 +15,13 @@ constexpr int kMaxContacts = 4;  // per geom pair: enough for a box resting on a
 // objects (a kinematic body cannot be pushed by the floor or a table, so those contacts would
 // only cost time).
 constexpr unsigned long kStatic = 1, kObject = 2, kRobot = 4, kBase = 8;
+// A free object slower than this for kRestSteps steps in a row is at rest (auto-disable).
+constexpr double kRestLinear = 0.002, kRestAngular = 0.02;  // m/s, rad/s
+constexpr int kRestSteps = 50;
+
+int filterWindow(const WorldOptions& options) {
+  return std::max(1, int(std::lround(options.forceTorqueFilterTime / options.stepSize)));
+}
 
 Eigen::Isometry3d toSi(const Eigen::Isometry3f& pose) {
   Eigen::Isometry3d t = pose.cast<double>();
@@ -95,6 +102,7 @@ OdePhysics::OdePhysics(const WorldOptions& options) : options_(options) {
   dWorldSetERP(world_, 0.2);
   dWorldSetCFM(world_, 1e-7);
   dWorldSetQuickStepNumIterations(world_, std::max(1, options.solverIterations));
+  dWorldSetQuickStepW(world_, options.overRelaxation);
   dWorldSetContactMaxCorrectingVel(world_, 0.5);
   dWorldSetContactSurfaceLayer(world_, 0.0005);
   dWorldSetAutoDisableFlag(world_, 0);
@@ -230,6 +238,7 @@ void OdePhysics::addRobot(std::shared_ptr<const RobotModel> model,
       dJointSetSliderAxis(id, axis.x(), axis.y(), axis.z());
       dJointSetSliderParam(id, dParamLoStop, slot.lower);
       dJointSetSliderParam(id, dParamHiStop, slot.upper);
+      slot.odeStops = slot.limited;
     } else {
       id = dJointCreateHinge(world_, nullptr);
       dJointAttach(id, child, parent);
@@ -240,6 +249,7 @@ void OdePhysics::addRobot(std::shared_ptr<const RobotModel> model,
       if (slot.limited && slot.lower >= -std::numbers::pi && slot.upper <= std::numbers::pi) {
         dJointSetHingeParam(id, dParamLoStop, slot.lower);
         dJointSetHingeParam(id, dParamHiStop, slot.upper);
+        slot.odeStops = true;
       }
     }
     slot.joint = id;
@@ -302,6 +312,7 @@ void OdePhysics::addRobot(std::shared_ptr<const RobotModel> model,
     const auto frame = m.resolveFrame(sensor.frame);
     slot.frameLink = frame->first;
     slot.frameOffset = toSi(frame->second);
+    slot.filter = WrenchFilter(filterWindow(options_));
   }
   layoutDirty_ = true;
 }
@@ -329,11 +340,26 @@ void OdePhysics::addObject(const std::string& name, const Eigen::Vector3f& size,
     dBodySetMass(object->body, &dm);
     dGeomSetBody(object->geom, object->body);
     setBodyPose(object->body, toSi(pose));
+    // A resting object leaves the solver (ODE's auto-disable): an iterative solver that stops
+    // short would let it creep on its table, and its contacts' rows cost time. ODE wakes it when
+    // an enabled body touches it; commands that move things wake it too (wakeObjects). Robot
+    // bodies keep the world's default: never disabled.
+    dBodySetAutoDisableFlag(object->body, 1);
+    dBodySetAutoDisableLinearThreshold(object->body, kRestLinear);
+    dBodySetAutoDisableAngularThreshold(object->body, kRestAngular);
+    dBodySetAutoDisableSteps(object->body, kRestSteps);
+    dBodySetAutoDisableTime(object->body, 0);
     dGeomSetCategoryBits(object->geom, kObject);
     dGeomSetCollideBits(object->geom, kStatic | kObject | kRobot | kBase);
   }
   objects_.push_back(std::move(object));
+  wakeObjects();  // a new box may overlap or support a resting one
   layoutDirty_ = true;
+}
+
+void OdePhysics::wakeObjects() {
+  for (auto& o : objects_)
+    if (o->body) dBodyEnable(o->body);
 }
 
 OdePhysics::Object& OdePhysics::object(const std::string& name) {
@@ -352,6 +378,7 @@ void OdePhysics::setObjectPose(const std::string& name, const Eigen::Isometry3f&
   } else {
     setGeomPose(o.geom, toSi(pose));
   }
+  wakeObjects();  // what rested on it (or where it went) must fall or be pushed
 }
 
 void OdePhysics::removeObject(const std::string& name) {
@@ -361,6 +388,7 @@ void OdePhysics::removeObject(const std::string& name) {
   if (o.body) dBodyDestroy(o.body);
   objects_.erase(
       std::find_if(objects_.begin(), objects_.end(), [&](const auto& p) { return p.get() == &o; }));
+  wakeObjects();  // what rested on it must fall
   layoutDirty_ = true;
 }
 
@@ -443,6 +471,7 @@ void OdePhysics::step() {
   ++steps_;
   time_ = double(steps_) * options_.stepSize;  // no drift from summing
   readJoints();
+  readSensors();
   updateHands();
 }
 
@@ -463,7 +492,9 @@ void OdePhysics::applyExternalForces() {
     else
       for (const auto& o : objects_)
         if (o->name == name) body = o->body;
-    if (body && !dBodyIsKinematic(body)) dBodyAddForce(body, force.x(), force.y(), force.z());
+    if (!body || dBodyIsKinematic(body)) continue;
+    dBodyEnable(body);  // a disabled body ignores forces
+    dBodyAddForce(body, force.x(), force.y(), force.z());
   }
 }
 
@@ -494,6 +525,11 @@ void OdePhysics::collide(dGeomID a, dGeomID b) {
   const int n = dCollide(a, b, kMaxContacts, &contact[0].geom, sizeof(dContact));
   if (n <= 0) return;
   if (object) object->touchedBy |= fingerHands_[std::size_t(link)];
+  // ODE wakes a resting body touched by an enabled one, but not by a kinematic one (the base).
+  if (ba && bb && dBodyIsEnabled(ba) != dBodyIsEnabled(bb)) {
+    dBodyEnable(ba);
+    dBodyEnable(bb);
+  }
   for (int i = 0; i < n; ++i) {
     dSurfaceParameters& surface = contact[i].surface;
     surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
@@ -556,6 +592,12 @@ void OdePhysics::applyControllers() {
         break;
     }
     v = std::clamp(v, -j.maxVelocity, j.maxVelocity);
+    // On an ODE stop, the stop's one row also carries the motor, and a motor that drives away
+    // from it gets its full force as a push (ODE's fudge factor), even for the tiny velocity that
+    // only undoes the stop's penetration: it kicked the iCub's fingers (20 N on 30 g) off their
+    // stops every few steps, and the wrist sensor read the kicks. While the set-point does not
+    // ask to leave the stop, the stop holds the joint and the motor rests.
+    if (j.mode != JointMode::Torque && j.odeStops && restsOnStop(j)) v = fmax = 0;
     const double torque =
         j.mode == JointMode::Torque ? std::clamp(j.torque, -j.maxEffort, j.maxEffort) : 0.0;
     if (j.prismatic) {
@@ -568,6 +610,13 @@ void OdePhysics::applyControllers() {
       if (torque != 0) dJointAddHingeTorque(j.joint, torque);
     }
   }
+}
+
+bool OdePhysics::restsOnStop(const JointSlot& j) {
+  const bool position = j.mode == JointMode::Position;
+  if (j.q <= j.lower) return position ? j.target <= j.lower : j.velocity <= 0;
+  if (j.q >= j.upper) return position ? j.target >= j.upper : j.velocity >= 0;
+  return false;
 }
 
 void OdePhysics::readJoints() {
@@ -634,6 +683,8 @@ void OdePhysics::attach(HandSlot& hand, Object& object) {
   dJointSetFixed(hand.attachment);
   hand.held = &object;
   object.heldBy = int(&hand - hands_.data());
+  dBodyEnable(object.body);
+  dBodySetAutoDisableFlag(object.body, 0);  // it moves with the hand, never rests on its own
   // The fingers stay where the object stopped them (they would close through it otherwise).
   for (int s : hand.fingerSlots)
     joints_[std::size_t(s)].target = joints_[std::size_t(s)].q;
@@ -643,11 +694,27 @@ void OdePhysics::release(HandSlot& hand) {
   if (!hand.held) return;
   dJointDestroy(hand.attachment);
   hand.attachment = nullptr;
+  dBodySetAutoDisableFlag(hand.held->body, 1);
+  dBodyEnable(hand.held->body);
   hand.held->heldBy = -1;
   hand.held = nullptr;
 }
 
 // ---- state ----
+
+void OdePhysics::readSensors() {
+  for (SensorSlot& sensor : sensors_) {
+    const Eigen::Isometry3d frame = linkPose(sensor.frameLink) * sensor.frameOffset;
+    const Eigen::Vector3d f1 = vec(sensor.feedback.f1), t1 = vec(sensor.feedback.t1);
+    const Eigen::Vector3d p1 = vec(dBodyGetPosition(dJointGetBody(sensor.joint, 0)));
+    // The joint's wrench on the distal body about the frame origin; the sensor reads its opposite.
+    const Eigen::Vector3d torque = t1 + (p1 - frame.translation()).cross(f1);
+    const Eigen::Matrix3d toFrame = frame.linear().transpose();
+    WrenchFilter::Sample sample;
+    sample << toFrame * -f1, toFrame * -torque;
+    sensor.filter.add(sample);
+  }
+}
 
 Eigen::Isometry3d OdePhysics::bodyPose(int body) const {
   dBodyID b = bodies_[std::size_t(body)];
@@ -738,15 +805,9 @@ void OdePhysics::fillSnapshot(Snapshot& out) {
 
   out.forceTorque.resize(sensors_.size());
   for (std::size_t s = 0; s < sensors_.size(); ++s) {
-    const SensorSlot& sensor = sensors_[s];
-    const Eigen::Isometry3d frame = linkPose(sensor.frameLink) * sensor.frameOffset;
-    const Eigen::Vector3d f1 = vec(sensor.feedback.f1), t1 = vec(sensor.feedback.t1);
-    const Eigen::Vector3d p1 = vec(dBodyGetPosition(dJointGetBody(sensor.joint, 0)));
-    // The joint's wrench on the distal body about the frame origin; the sensor reads its opposite.
-    const Eigen::Vector3d torque = t1 + (p1 - frame.translation()).cross(f1);
-    const Eigen::Matrix3d toFrame = frame.linear().transpose();
-    out.forceTorque[s].force = (toFrame * -f1).cast<float>();
-    out.forceTorque[s].torque = (toFrame * -torque).cast<float>();
+    const WrenchFilter::Sample w = sensors_[s].filter.reading();
+    out.forceTorque[s].force = w.head<3>().cast<float>();
+    out.forceTorque[s].torque = w.tail<3>().cast<float>();
   }
 }
 

@@ -15,6 +15,7 @@
 #include "sim_ode/RobotModel.h"
 #include "sim_ode/Snapshot.h"
 #include "sim_ode/World.h"
+#include "sim_ode/WrenchFilter.h"
 
 namespace scc::sim {
 
@@ -74,6 +75,7 @@ class OdePhysics {
     bool prismatic = false;
     double toOde = 1;  // API unit -> ODE unit (mm -> m for prismatic)
     bool limited = false;
+    bool odeStops = false;        // the limits are also ODE joint stops
     double lower = 0, upper = 0;  // ODE units
     double maxVelocity = 0, maxEffort = 0;
     JointMode mode = JointMode::Position;
@@ -87,6 +89,7 @@ class OdePhysics {
     dJointFeedback feedback{};
     int frameLink = -1;
     Eigen::Isometry3d frameOffset = Eigen::Isometry3d::Identity();  // m
+    WrenchFilter filter{1};  // of the readings in the sensor frame
   };
   struct HandSlot {
     const Hand* hand = nullptr;
@@ -105,8 +108,11 @@ class OdePhysics {
   static void nearCallback(void* data, dGeomID a, dGeomID b);
   void collide(dGeomID a, dGeomID b);
   void applyControllers();
+  static bool restsOnStop(const JointSlot& j);
   void updatePlatform();
   void readJoints();
+  void readSensors();
+  void wakeObjects();
   void updateHands();
   void attach(HandSlot& hand, Object& object);
   void release(HandSlot& hand);

@@ -70,7 +70,8 @@ struct Snapshot {
   std::vector<Eigen::Matrix4f> objectPoses;
   std::vector<HandState> hands;
   // What the distal side (hand and load) exerts on the sensor, in the sensor frame: a hand held
-  // still reads its own weight (plus a held object's), pointing down in world terms.
+  // still reads its own weight (plus a held object's), pointing down in world terms. Low-passed:
+  // the mean over WorldOptions::forceTorqueFilterTime of steps (World.h).
   std::vector<Wrench> forceTorque;
 
   // Look-ups by name; throw std::out_of_range for a name the snapshot does not have.

@@ -40,7 +40,9 @@
 //    down near a limit as if it were a position target there.
 //  - Torque: the motor is off and the commanded torque (clamped to the effort limit) is applied.
 // Limits are also ODE joint stops (revolute limits wider than +-pi are only enforced by the
-// controller). URDF velocity/effort limits of 0 mean WorldOptions' defaults.
+// controller). On a stop, while the set-point does not lead off it (a position target on the
+// stop, a velocity into it), the stop holds the joint and the motor rests. URDF velocity/effort
+// limits of 0 mean WorldOptions' defaults.
 //
 // Hands (side file). open/close/setHandShape drive the finger joints (position mode) to the open,
 // closed or shape values. Attachment rule, checked after every step for a hand that is not open
@@ -51,8 +53,15 @@
 // hold where they are and the object stops colliding with the robot. It stays attached while the
 // hand is not open; open() releases it at once. setObjectPose() and removeObject() release too.
 //
+// Objects. A box that rests (slower than 2 mm/s and 0.02 rad/s for 50 steps) is taken out of the
+// solver (ODE's auto-disable) and stays exactly where it is until something moves it: the robot
+// or another object touching it, a push (setExternalForce), or any object command (add, move,
+// remove), which wakes every box.
+//
 // Force/torque sensors: the load the distal side exerts through the sensor joint (ODE joint
-// feedback), in the sensor frame, N and Nm about the frame's origin (see Snapshot::forceTorque).
+// feedback), in the sensor frame, N and Nm about the frame's origin (see Snapshot::forceTorque),
+// low-passed like a real sensor's: the mean of the last forceTorqueFilterTime of steps
+// (WrenchFilter.h), as one step's joint feedback jitters around the load.
 #include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
@@ -77,7 +86,10 @@ struct WorldOptions {
   double stepSize = 0.001;                                 // s (1 kHz)
   Eigen::Vector3f gravity = Eigen::Vector3f(0, 0, -9810);  // mm/s^2
   bool groundPlane = true;                                 // z = 0
-  int solverIterations = 30;                               // ODE quickstep iterations
+  // Quickstep. 12 iterations at 1.6 run twice as fast and hold the arms, but the iCub's ZeroForce
+  // loop needs about 20 (bench/README.md, "Simulation and conditions (issue 6)").
+  int solverIterations = 30;    // ODE quickstep iterations
+  double overRelaxation = 1.3;  // SOR factor (ODE's default)
   bool exactSolver = false;  // dWorldStep (Dantzig LCP) instead of quickstep: exact but far slower
   float friction = 1.0f;     // Coulomb coefficient of every contact
   float positionGain = 40.0f;  // 1/s, position controller
@@ -87,6 +99,7 @@ struct WorldOptions {
   float defaultMaxEffort = 100.0f;          // Nm or N
   float platformGain = 4.0f;                // 1/s, platform position controller
   double handSettleTime = 0.05;             // s
+  double forceTorqueFilterTime = 0.01;      // s: F/T sensors report their mean over this time
 };
 
 class World {

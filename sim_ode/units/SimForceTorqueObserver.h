@@ -2,7 +2,8 @@
 // ForceTorqueObserver of a simulated robot: for every F/T sensor of the side file, datafields
 // forces.<sensor> (Vector3, N) and torques.<sensor> (Vector3, Nm), in the sensor frame, from the
 // ODE joint feedback of the sensor's fixed joint (World: what the distal side exerts through it;
-// a hand held still reads its own weight). Updated every `period` steps, then published so that
+// a hand held still reads its own weight), low-passed in the world (the mean of the last
+// WorldOptions::forceTorqueFilterTime, 10 ms). Updated every `period` steps, then published so that
 // literals such as `forces."FT R" magnitudeLarger(5)` are evaluated.
 #include <memory>
 
@@ -20,7 +21,7 @@ class SimForceTorqueObserver : public ObserverBacked<components::ForceTorqueObse
   SimForceTorqueObserver(const SimForceTorqueObserver&) = delete;
   SimForceTorqueObserver& operator=(const SimForceTorqueObserver&) = delete;
 
-  // The latest step's reading; std::invalid_argument for an unknown sensor.
+  // The latest step's (low-passed) reading; std::invalid_argument for an unknown sensor.
   [[nodiscard]] Eigen::Vector3f force(const std::string& sensor) const override;
   [[nodiscard]] Eigen::Vector3f torque(const std::string& sensor) const override;
 

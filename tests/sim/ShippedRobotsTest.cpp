@@ -1,5 +1,6 @@
 // Every robot in examples/robots loads with its side file and stands still under gravity: its
 // position controllers hold the initial angles (no link falls, nothing explodes).
+#include <algorithm>
 #include <filesystem>
 
 #include "SimTestSupport.h"
@@ -96,6 +97,29 @@ TEST(ShippedRobots, TheIcubStandsStillAtItsTableAndItsWristSensorsFeelTheHands) 
   ASSERT_TRUE(cube.has_value());
   EXPECT_NEAR((*cube)(2, 3), 620.0f, 1.0f);
   EXPECT_NEAR(s.jointAngle("r_elbow"), -0.3f, 0.02f);
+}
+
+// Not one lucky step: every reading of a second at rest. Single steps of ODE's joint feedback
+// jittered (fingers kicked off their stops, an unconverged solver): see WrenchFilter.h and World.h.
+TEST(ShippedRobots, TheIcubsWristSensorsReadTheirHandsOnEveryStepAtRest) {
+  auto scene = Scene::load(test::robotsDir() + "/icub-table.scene.json");
+  ASSERT_TRUE(scene) << scene.error().message;
+  auto m = RobotModel::load(scene->robot);
+  ASSERT_TRUE(m) << m.error().message;
+  World w;
+  w.addRobot(*m, scene->basePose, scene->initialJoints);
+  for (const SceneBox& t : scene->tables)
+    w.addTable(t.name, t.size, t.pose);
+  w.step(500);
+  float low = 1e9f, high = 0;
+  for (int i = 0; i < 1000; ++i) {
+    w.step();
+    const float f = w.snapshot().forceTorqueReading("FT R").force.norm();
+    low = std::min(low, f);
+    high = std::max(high, f);
+  }
+  EXPECT_NEAR(low, 0.37f * 9.81f, 0.5f);
+  EXPECT_NEAR(high, 0.37f * 9.81f, 0.5f);
 }
 
 TEST(ShippedRobots, EverySceneNamesAShippedRobot) {
