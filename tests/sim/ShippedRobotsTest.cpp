@@ -74,17 +74,23 @@ TEST(ShippedRobots, TheIcubHasATorsoTwoSevenDofArmsHandsFtSensorsAndAThreeDofNec
   EXPECT_NEAR(grasp(0, 2), -1.0f, 0.01f);  // the hand's z axis points back: its fingers forward
 }
 
-TEST(ShippedRobots, TheIcubStandsStillAtItsTableAndItsWristSensorsFeelTheHands) {
+// The iCub at its table (icub-table.scene.json), with the scene's boxes or without.
+void loadIcubAtTable(World& w, bool boxes) {
   auto scene = Scene::load(test::robotsDir() + "/icub-table.scene.json");
   ASSERT_TRUE(scene) << scene.error().message;
   auto m = RobotModel::load(scene->robot);
   ASSERT_TRUE(m) << m.error().message;
-  World w;
   w.addRobot(*m, scene->basePose, scene->initialJoints);
   for (const SceneBox& t : scene->tables)
     w.addTable(t.name, t.size, t.pose);
+  if (!boxes) return;
   for (const SceneBox& b : scene->boxes)
     w.addBox(b.name, b.size, b.mass, b.pose);
+}
+
+TEST(ShippedRobots, TheIcubStandsStillAtItsTableAndItsWristSensorsFeelTheHands) {
+  World w;
+  ASSERT_NO_FATAL_FAILURE(loadIcubAtTable(w, true));
   w.step(1000);
   const Snapshot s = w.snapshot();
   // At rest each wrist sensor carries its hand (0.3 kg + fingers 0.07 kg): about 3.6 N.
@@ -102,14 +108,8 @@ TEST(ShippedRobots, TheIcubStandsStillAtItsTableAndItsWristSensorsFeelTheHands) 
 // Not one lucky step: every reading of a second at rest. Single steps of ODE's joint feedback
 // jittered (fingers kicked off their stops, an unconverged solver): see WrenchFilter.h and World.h.
 TEST(ShippedRobots, TheIcubsWristSensorsReadTheirHandsOnEveryStepAtRest) {
-  auto scene = Scene::load(test::robotsDir() + "/icub-table.scene.json");
-  ASSERT_TRUE(scene) << scene.error().message;
-  auto m = RobotModel::load(scene->robot);
-  ASSERT_TRUE(m) << m.error().message;
   World w;
-  w.addRobot(*m, scene->basePose, scene->initialJoints);
-  for (const SceneBox& t : scene->tables)
-    w.addTable(t.name, t.size, t.pose);
+  ASSERT_NO_FATAL_FAILURE(loadIcubAtTable(w, false));
   w.step(500);
   float low = 1e9f, high = 0;
   for (int i = 0; i < 1000; ++i) {
