@@ -765,8 +765,7 @@ inline __attribute__((always_inline)) const Value* Statechart::sourceValue(const
   return nullptr;
 }
 
-template <bool kIntoUnset>
-inline bool Statechart::copy(const std::vector<Copy>& copies, Instance& parent, Instance* source,
+inline void Statechart::copy(const std::vector<Copy>& copies, Instance& parent, Instance* source,
                              const Event* e, ParamValues& target, std::string& error) {
   // The common copies (a parameter to a parameter) stay in this loop; datafields and
   // conversions build temporaries and messages, so they go to copySlow().
@@ -779,13 +778,8 @@ inline bool Statechart::copy(const std::vector<Copy>& copies, Instance& parent, 
     // Unset sources leave the target unset. Types are checked where the value arrives:
     // entering the target checks its inputs.
     if (from == nullptr || !from->isSet()) continue;
-    if constexpr (kIntoUnset) {
-      target.values[c.to].assignToUnset(*from);
-    } else {
-      target.values[c.to].assign(*from);
-    }
+    target.values[c.to].assign(*from);
   }
-  return error.empty();
 }
 
 // copy() for copies that cannot fail (no conversion, no datafield): no error to collect, no

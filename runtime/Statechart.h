@@ -78,14 +78,14 @@ class Statechart {
 
   void setTrace(Trace* trace) {
     trace_ = trace;
-    plainPath_ = trace_ == nullptr && remote_ == nullptr;
+    updatePlainPath();
   }
   void setDatafieldSource(const DatafieldSource* source) { datafields_ = source; }
   void setConditionService(ConditionService* service) { conditions_ = service; }
   // States of groups that run in other processes are entered through this (see RemoteStates.h).
   void setRemoteStates(RemoteStates* remote) {
     remote_ = remote;
-    plainPath_ = trace_ == nullptr && remote_ == nullptr;
+    updatePlainPath();
   }
   // Where DynamicRemoteStates find their targets (compiled on demand); without a library they
   // fail when entered.
@@ -151,9 +151,8 @@ class Statechart {
   void checkInputs(Instance& i, std::string& error) const;
   static void applyDefaults(const ParamTable& table, ParamValues& values);
   void fail(Instance& i, std::uint64_t generation, std::string reason);
-  // kIntoUnset: the target values are unset, or hold the copied value's kind (proven inputs).
-  template <bool kIntoUnset = false>
-  [[gnu::always_inline]] bool copy(const std::vector<Copy>& copies, Instance& parent,
+  // Copies that fail (a conversion, a datafield) say why in `error`.
+  [[gnu::always_inline]] void copy(const std::vector<Copy>& copies, Instance& parent,
                                    Instance* source, const Event* e, ParamValues& target,
                                    std::string& error);
   [[nodiscard]] const Value* sourceValue(const Copy& c, Instance& parent, Instance* source,
@@ -190,7 +189,10 @@ class Statechart {
   const DatafieldSource* datafields_ = nullptr;
   ConditionService* conditions_ = nullptr;
   RemoteStates* remote_ = nullptr;
-  bool plainPath_ = true;  // no trace, no remote states: plain leaves take the short path
+  // No trace, no remote states: plain leaves take the short path. Cached for the hot path;
+  // only the two setters change what it derives from.
+  bool plainPath_ = true;
+  void updatePlainPath() { plainPath_ = trace_ == nullptr && remote_ == nullptr; }
   StateLibrary* library_ = nullptr;
   std::function<void(const RunResult&)> onFinished_;
 

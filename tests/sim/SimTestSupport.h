@@ -30,8 +30,7 @@ inline Eigen::Matrix4f at(float x, float y, float z) {
 }
 
 // The scene of examples/robots/youbot-table.scene.json, built directly.
-inline std::unique_ptr<World> tableWorld(std::uint32_t seed = 1) {
-  WorldOptions options;
+inline std::unique_ptr<World> tableWorld(std::uint32_t seed = 1, WorldOptions options = {}) {
   options.seed = seed;
   auto w = std::make_unique<World>(options);
   w->addRobot(youbot(), Eigen::Matrix4f::Identity(),
