@@ -16,10 +16,14 @@ long futex(std::atomic<std::uint32_t>& word, int op, std::uint32_t value) {
 }  // namespace
 
 void LevelMutex::lockContended() {
-  // Mark the lock contended before sleeping, so that its holder's unlock() wakes us; a spurious
-  // or early wake-up just tries again.
-  while (state_.exchange(kContended, std::memory_order_seq_cst) != kFree)
-    futex(state_, FUTEX_WAIT, kContended);
+  // Count ourselves before sleeping, and fence so that a holder releasing after our next look at
+  // the lock sees the count and wakes us. The kernel sleeps only while the lock is still taken;
+  // a spurious or early wake-up just tries again.
+  waiters_.fetch_add(1, std::memory_order_seq_cst);
+  heavyFence();
+  while (!try_lock())
+    futex(state_, FUTEX_WAIT, kLocked);
+  waiters_.fetch_sub(1, std::memory_order_relaxed);
 }
 
 void LevelMutex::wakeOne() {

@@ -35,7 +35,7 @@ class LevelLock {
     DispatchState& ds = dispatchState();
     --ds.depth;
     level_.processMutex.unlock();
-    // seq_cst, as in post(): the poster stores the count, then tries the lock.
+    // As in post(): the poster stores the count, then tries the lock (LevelMutex.h).
     if (level_.queued.load(std::memory_order_seq_cst) != 0)
       ds.pending.push_back({&chart_, &level_, parent_});
   }
@@ -243,7 +243,8 @@ void Statechart::processQueue(Level& level, Instance* parent) {
 
 void Statechart::drain(Level& level, Instance* parent) {
   while (true) {
-    if (!level.processMutex.try_lock()) return;  // its holder re-checks the queue after unlocking
+    // A holder re-checks the queue after unlocking; the fence makes sure it sees our event.
+    if (!level.processMutex.tryLockAfterPosting()) return;
     ++dispatchState().depth;
     processQueue(level, parent);
     --dispatchState().depth;

@@ -1,7 +1,7 @@
 # Runtime tests: the executor on real-looking charts (data/) with user classes defined in the
 # tests. The same tests run under ThreadSanitizer (label tsan) and AddressSanitizer (label
 # asan); those builds compile the runtime into the test binary with instrumentation.
-set(runtime_test_sources ConcurrencyTest.cpp ConditionsTest.cpp HeldLevelTest.cpp LifecycleTest.cpp MappingTest.cpp PhaseTest.cpp PlainLeavesTest.cpp RemoteStatesTest.cpp)
+set(runtime_test_sources ConcurrencyTest.cpp ConditionsTest.cpp HeldLevelTest.cpp LevelMutexTest.cpp LifecycleTest.cpp MappingTest.cpp PhaseTest.cpp PlainLeavesTest.cpp RemoteStatesTest.cpp)
 set(runtime_test_defs SCC_RUNTIME_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                       SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
@@ -33,3 +33,9 @@ foreach(san IN ITEMS thread address)
   set_tests_properties(runtime.${label} PROPERTIES LABELS ${label} TIMEOUT 600
                        ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1;ASAN_OPTIONS=detect_leaks=1")
 endforeach()
+
+# The level lock without membarrier(2) (a kernel or seccomp filter that refuses it): unlock()
+# is then a locked exchange. The tests that race posters against holders run that way too.
+add_test(NAME runtime.no-membarrier
+         COMMAND scc_runtime_tests --gtest_filter=LevelMutex.*:Concurrency.*:HeldLevel.*:PlainLeaves.*)
+set_tests_properties(runtime.no-membarrier PROPERTIES LABELS runtime TIMEOUT 300 ENVIRONMENT SCC_NO_MEMBARRIER=1)

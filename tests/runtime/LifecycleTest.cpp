@@ -13,7 +13,10 @@ using runtime::Value;
 
 class SlowWorker : public runtime::UserState {
   void run() override {
-    // Ignores the 20 ms timeout and finishes late: what it produces must not reach the parent.
+    // Ignores its 20 ms timeout and finishes late: what it produces must not reach the parent.
+    // The timeout starts here, not on entering: a pool thread that starts late (TSan, load)
+    // skips the run() of a visit that is already over, and then nothing would finish late.
+    setTimeoutEvent(20, "TooSlow");
     while (!isRunningTaskStopped()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     setOutput("result", 99);
     sendEvent("Finished");

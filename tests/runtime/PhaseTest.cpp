@@ -23,6 +23,11 @@ struct Log {
     std::lock_guard lock(mutex);
     return entries;
   }
+  void clear() {
+    std::lock_guard lock(mutex);
+    entries.clear();
+    threads.clear();
+  }
   long indexOf(const std::string& e) {
     std::lock_guard lock(mutex);
     auto it = std::find(entries.begin(), entries.end(), e);
@@ -45,6 +50,7 @@ class Inner : public runtime::UserState {
 class Leaf : public runtime::UserState {
   void onEnter() override { gLog->add("Leaf.onEnter"); }
   void run() override {
+    gLog->add("Leaf.run.started");
     while (!isRunningTaskStopped()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     gLog->add("Leaf.run.stopped");
   }
@@ -70,7 +76,17 @@ protected:
 
 TEST_F(Phases, EnterTopDownThenRunAndBreakLeafFirst) {
   h.registry.add<Leaf>("PhaseGroup", "PhaseLeaf");
-  runtime::RunResult r = h.run("PhaseGroup", "PhaseOuter");
+  // A run() whose visit is over before a pool thread picks it up is skipped, and under load
+  // (TSan, a busy CI) Inner's 30 ms timeout can come first: then there is no order of run()s
+  // to check, and the chart runs again.
+  runtime::RunResult r;
+  bool bothRan = false;
+  for (int attempt = 0; attempt < 10 && !bothRan; ++attempt) {
+    log.clear();
+    r = h.run("PhaseGroup", "PhaseOuter");
+    bothRan = log.indexOf("Outer.run") >= 0 && log.indexOf("Leaf.run.started") >= 0;
+  }
+  ASSERT_TRUE(bothRan) << "in 10 runs, the run() threads never started within Inner's timeout";
   ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_EQ(r.endState, "Interrupted");  // Inner's 30 ms timeout interrupted the running leaf
 

@@ -11,6 +11,5 @@
 		<Event name="TooSlow"/>
 	</Events>
 	<Transitions/>
-	<Timeout event="TooSlow" ms="20"/>
 </State>
 
