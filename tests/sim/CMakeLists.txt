@@ -3,7 +3,8 @@
 add_executable(scc_sim_tests JointControlTest.cpp DeterminismTest.cpp GraspTest.cpp RobotModelTest.cpp
                              ShippedRobotsTest.cpp SimComponentsTest.cpp
                              ConditionOrTest.cpp TcpControlTest.cpp
-                             PushTest.cpp WrenchFilterTest.cpp RestingObjectTest.cpp)
+                             PushTest.cpp WrenchFilterTest.cpp RestingObjectTest.cpp
+                             ComplianceTest.cpp)
 target_link_libraries(scc_sim_tests PRIVATE scc_sim_units GTest::gtest_main)
 target_compile_definitions(scc_sim_tests PRIVATE SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 scc_warnings(scc_sim_tests)

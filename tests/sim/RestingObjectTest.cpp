@@ -10,10 +10,11 @@ Eigen::Matrix4f cubePose(const World& w) {
 }
 
 TEST(RestingObjects, ACubeAtRestOnItsTableDoesNotCreep) {
-  // At 16 quickstep iterations a cube left in the solver creeps (0.012 mm in these 5 s); at the
-  // default 30 it would not, and the test would pass without auto-disable.
+  // At 16 quickstep iterations (over-relaxation 1.3) a cube left in the solver creeps (0.012 mm
+  // in these 5 s); at 30 it would not, and the test would pass without auto-disable.
   WorldOptions fewIterations;
   fewIterations.solverIterations = 16;
+  fewIterations.overRelaxation = 1.3;
   auto w = test::tableWorld(1, fewIterations);
   w->step(1000);  // fallen the few mm onto the table, and at rest
   const Eigen::Matrix4f rest = cubePose(*w);

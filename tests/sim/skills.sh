@@ -22,8 +22,10 @@ expect() {
 
 mc=$skills/MotionControlGroup/MotionControlGroup.scgxml
 hg=$skills/HandGroup/HandGroup.scgxml
+# Its tolerance is the line's 0.01: with the default 0.02 the line held only if the simulation ran
+# on after Success (the chart ends as the joint enters 0.48-0.52), which at --sim-speed max it may not.
 expect "MoveJoints reaches its target" 0 '^sim: joint arm_joint_1 = 0\.(49|50|51)' -- \
-  "$mc" MoveJoints -i 'jointTargets={"arm_joint_1": 0.5}'
+  "$mc" MoveJoints -i 'jointTargets={"arm_joint_1": 0.5}' -i tolerance=0.01
 expect "MoveJoints on an unknown joint" 3 "no movable joint 'arm_joint_9'" -- \
   "$mc" MoveJoints -i 'jointTargets={"arm_joint_9": 0.5}'
 expect "MoveJoints beyond a limit times out" 3 'not within 0.02 of the targets after 1500 ms: arm_joint_2 at 1\.(4|5)[0-9]* \(target 3\)' -- \

@@ -90,7 +90,10 @@ void MoveJoints::run() {
       fail(why.str());
       return;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    // Polled often: the simulation does not wait for this thread, and at --sim-speed max a 5 ms
+    // sleep of wall time let a few hundred ms of robot time pass, so the timeout was seen (and
+    // the joints reported) that late.
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
 }
 

@@ -10,16 +10,22 @@
 namespace TCPControlGroup {
 
 namespace {
-constexpr int kSettleMs = 200, kTareSamples = 20;
+constexpr int kSettleMs = 200, kTareSamples = 20;  // the tare: 20 readings 2 ms apart
 constexpr float kSmoothing = 0.1f;  // per 2 ms cycle: a low-pass of about 20 ms on the force
 
-// One control cycle: 2 ms of statechart (simulated) time, so that the compliance is the same at
-// any --sim-speed (a wall-time sleep at --sim-speed max would leave one command on for many
-// simulation steps, a delay that makes the force feedback loop ring).
-void cycle(const scc::runtime::UserState& state) {
-  const scc::runtime::Deadline next{std::chrono::milliseconds(2)};
-  while (!next.passed() && !state.isRunningTaskStopped())
+// Waits `ms` of statechart (simulated) time; false when the state is stopped meanwhile. Every
+// wait of the skill is on this clock, so that what it does is the same at any --sim-speed: a
+// wall-time sleep at --sim-speed max lasts tens of simulated ms, more the faster the simulation
+// and the busier the machine (one command on for many simulation steps makes the force loop ring;
+// a tare whose samples are 2 ms of wall time apart spread over a second of robot time and took in
+// a push that came meanwhile).
+bool wait(const scc::runtime::UserState& state, int ms) {
+  const scc::runtime::Deadline next{std::chrono::milliseconds(ms)};
+  while (!next.passed()) {
+    if (state.isRunningTaskStopped()) return false;
     std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+  return true;
 }
 }  // namespace
 
@@ -42,14 +48,11 @@ void ZeroForce::run() {
   const Deadline deadline{std::chrono::milliseconds(in.gettimeoutMs())};
   // The tare again after a short settle, averaged: a reading taken while the arm still swings
   // (right after a motion) would count its swing as a push.
-  for (const Deadline settle{std::chrono::milliseconds(kSettleMs)}; !settle.passed();) {
-    if (isRunningTaskStopped()) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
+  if (!wait(*this, kSettleMs)) return;
   Eigen::Vector3f sum = Eigen::Vector3f::Zero();
   for (int i = 0; i < kTareSamples; ++i) {
     sum += unit->tcpPose(chain).topLeftCorner<3, 3>() * sensor->force(name);
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (!wait(*this, 2)) return;
   }
   tare_ = sum / float(kTareSamples);
   bool calm = false;  // the force is below the threshold, since `held` was set
@@ -85,7 +88,7 @@ void ZeroForce::run() {
       fail(why.str());
       return;
     }
-    cycle(*this);
+    wait(*this, 2);  // one control cycle
   }
 }
 
