@@ -1,6 +1,6 @@
 
 scc_library(scc_runtime
-  SOURCES AsymmetricFence.cpp Condition.cpp Conversions.cpp Dispatch.cpp GeneratedAccess.cpp Instance.cpp LevelMutex.cpp observers/ConditionHandler.cpp observers/ObserverBase.cpp PluginLoader.cpp Program.cpp ProgramBuilder.cpp Statechart.cpp StatechartVisits.cpp
+  SOURCES AsymmetricFence.cpp Condition.cpp Conversions.cpp Dispatch.cpp GeneratedAccess.cpp Instance.cpp LevelMutex.cpp observers/ConditionHandler.cpp observers/ObserverBase.cpp PluginLoader.cpp Program.cpp ProgramBuilder.cpp SharedClock.cpp Statechart.cpp StatechartVisits.cpp
           StatechartClock.cpp StatechartContext.cpp StateLibrary.cpp StateRegistry.cpp TimerService.cpp Trace.cpp Types.cpp UserState.cpp
           VisitRunner.cpp WorkerPool.cpp
   PUBLIC_DEPS scc_resolve Eigen3::Eigen Threads::Threads

@@ -42,6 +42,7 @@ std::uint64_t VisitRunner::enter(const std::string& group, const std::string& st
   visit->done = std::move(done);
   Statechart& chart = *visit->chart;
   chart.setRemoteStates(remote_);
+  if (conditions_ != nullptr) chart.setConditionService(conditions_);
   chart.setStateLibrary(&library_);
   chart.setFinishedCallback([this, handle](const RunResult& r) { finished(handle, r); });
   {

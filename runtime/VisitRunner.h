@@ -19,6 +19,7 @@
 
 namespace scc::runtime {
 
+class ConditionService;
 class Statechart;
 class StateLibrary;
 struct RunResult;
@@ -32,6 +33,9 @@ public:
 
   // Where the visits' own RemoteStates go (an offerer's groups that run elsewhere).
   void setRemoteStates(RemoteStates* remote) { remote_ = remote; }
+  // Where the visits install their conditions (the observers' process, over Ice); before the
+  // first visit.
+  void setConditionService(ConditionService* conditions) { conditions_ = conditions; }
 
   [[nodiscard]] bool isRemote(const std::string& /*group*/) const override { return false; }
   std::uint64_t enter(const std::string& group, const std::string& state, const Parameters& inputs, Done done) override;
@@ -63,6 +67,7 @@ private:
   StateLibrary& library_;
   const ComponentDirectory* components_;
   RemoteStates* remote_ = nullptr;
+  ConditionService* conditions_ = nullptr;
 
   mutable std::mutex mutex_;
   std::uint64_t next_ = 0;

@@ -22,6 +22,12 @@ ComponentServer::ComponentServer(const std::shared_ptr<Ice::Communicator>& commu
   adapter_->activate();
 }
 
+void ComponentServer::add(const std::shared_ptr<Ice::Object>& servant, const std::string& identity,
+                          const std::string& what) {
+  proxies_.push_back(adapter_->add(servant, Ice::stringToIdentity(identity)));
+  served_.push_back(identity + " (" + what + ")");
+}
+
 ComponentServer::~ComponentServer() {
   try {
     adapter_->destroy();

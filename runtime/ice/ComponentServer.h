@@ -29,6 +29,9 @@ class ComponentServer {
   ComponentServer(const ComponentServer&) = delete;
   ComponentServer& operator=(const ComponentServer&) = delete;
 
+  // Serves one more object on the same adapter (the condition handler), under `identity`.
+  void add(const std::shared_ptr<Ice::Object>& servant, const std::string& identity,
+           const std::string& what);
   [[nodiscard]] const std::vector<std::shared_ptr<Ice::ObjectPrx>>& proxies() const {
     return proxies_;
   }

@@ -1,9 +1,9 @@
 // Robot components over Ice (paper 3.3.6, 5.1), mirroring runtime/components/*.h, so that a
 // group's offerer can use the units of a simulation (or robot) in another process. Units are
 // commanded with setpoints (sending one twice changes nothing more), so those operations are
-// idempotent and Ice may retry them; reads are idempotent anyway. Conditions stay with the
-// observers' process (the observer evaluates its literals there, only changes travel): what
-// crosses here is reading datafields and the units' commands.
+// idempotent and Ice may retry them; reads are idempotent anyway. Conditions are evaluated in
+// the observers' process (the observer evaluates its literals there, only changes travel);
+// other processes install them through Conditions.ice.
 #pragma once
 
 #include <Ice/BuiltinSequences.ice>

@@ -1,6 +1,6 @@
 // The observers over Ice: the datafields of every observer (Observer), and each observer's
-// own reads (joint snapshots, forces and torques, object poses). Conditions are not installed
-// from here: they stay with the observer's process (Components.ice).
+// own reads (joint snapshots, forces and torques, object poses). Conditions are installed
+// through the condition handler instead (Conditions.ice, IceConditions.h).
 #include "runtime/ice/ComponentAdapters.h"
 #include "runtime/ice/ComponentWire.h"
 

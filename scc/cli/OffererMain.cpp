@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <charconv>
+#include <cstdlib>
 #include <iostream>
 #include <set>
 #include <string>
@@ -15,9 +16,11 @@
 #include <vector>
 
 #include "runtime/ProgramBuilder.h"
+#include "runtime/SharedClock.h"
 #include "runtime/StateLibrary.h"
 #include "runtime/VisitRunner.h"
 #include "runtime/ice/IceComponents.h"
+#include "runtime/ice/IceConditions.h"
 #include "runtime/ice/IceRemoteStates.h"
 #include "runtime/ice/IceSetup.h"
 #include "runtime/ice/OffererServant.h"
@@ -107,6 +110,13 @@ int serve(int argc, char** argv, const sigset_t& signals) {
   OffererOptions o;
   std::string error;
   if (!parse(argc, argv, o, error)) return usage(error);
+  // Started by scc run --sim-offerers: timeouts run on the simulation's time, as they do there.
+  if (const char* fd = std::getenv(runtime::kSharedClockEnv)) {
+    if (!runtime::installSharedStatechartClock(fd, error)) {
+      std::cerr << "scc-offerer: " << error << '\n';
+      return cli::kExitInternal;
+    }
+  }
 
   cli::DiagnosticOptions diagnosticOptions;
   cli::Session session(diagnosticOptions);
@@ -152,6 +162,8 @@ int serve(int argc, char** argv, const sigset_t& signals) {
     if (g->name != group->name) others.insert(g->name);
   }
   wire::IceRemoteStates remote(communicator, others);
+  // Before the runner: its visits remove their conditions when it breaks them.
+  std::unique_ptr<wire::RemoteConditionService> conditions;
   runtime::VisitRunner runner(library, &components);
   runner.setRemoteStates(&remote);
 
@@ -187,6 +199,10 @@ int serve(int argc, char** argv, const sigset_t& signals) {
   try {
     adapter = communicator->createObjectAdapter("Offerer");
     adapter->add(servant, Ice::stringToIdentity(wire::offererName(o.group)));
+    // The observers' process (scc run --sim-offerers) takes our states' conditions.
+    conditions = wire::RemoteConditionService::connect(communicator, adapter,
+                                                       std::chrono::milliseconds(2000));
+    if (conditions) runner.setConditionService(conditions.get());
     adapter->activate();  // registers with the locator: callers can reach us from here on
   } catch (const Ice::Exception& e) {
     std::cerr << "scc-offerer: cannot offer group '" << o.group << "': " << e.what() << '\n';

@@ -16,6 +16,7 @@
 #include "runtime/Trace.h"
 #include "runtime/ice/ComponentServer.h"
 #include "runtime/ice/IceComponents.h"
+#include "runtime/ice/IceConditions.h"
 #include "runtime/ice/LocalLocator.h"
 #include "scc/check/Validator.h"
 #include "scc/cli/Commands.h"
@@ -205,6 +206,10 @@ int runRun(const RunOptions& options) {
       return usageError(
           "--sim-offerers starts the offerers itself; it does not go with --single-process, "
           "--locator or --ice-config");
+    if (!sim->shareClock(error)) {
+      std::cerr << "scc run: cannot share the simulated time with the offerers: " << error << '\n';
+      return kExitInternal;
+    }
   }
 
   // DynamicRemoteStates compile their targets on demand from the same workspace and plugins.
@@ -228,6 +233,8 @@ int runRun(const RunOptions& options) {
         simComponents = std::make_unique<wire::ComponentServer>(
             communicator, *sim->components(),
             wire::servedComponentNames(groupRuntimes(session.workspace, closure, build.profile)));
+        simComponents->add(wire::makeConditionHandlerServant(sim->conditions()),
+                           wire::kConditionHandlerIdentity, "ConditionHandler");
         for (const auto& proxy : simComponents->proxies())
           locator.addObject(proxy);
         std::cout << "sim: components over Ice: " << scc::join(simComponents->served(), ", ")

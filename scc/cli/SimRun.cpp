@@ -1,10 +1,12 @@
 #include "scc/cli/SimRun.h"
 
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <set>
 #include <typeindex>
 
+#include "runtime/SharedClock.h"
 #include "runtime/StatechartClock.h"
 #include "scc/cli/SimRecord.h"
 #include "scc/cli/SimScenario.h"
@@ -14,6 +16,30 @@
 namespace scc::cli {
 
 namespace {
+
+// The simulated time for the offerers (--sim-offerers), published after every step.
+class ClockShare {
+ public:
+  ClockShare(sim::World& world, std::unique_ptr<runtime::SharedClockWriter> writer)
+      : world_(world), writer_(std::move(writer)) {
+    writer_->publish(simTime(world_.time()));
+    id_ =
+        world_.onStep([w = writer_.get()](const sim::Snapshot& s) { w->publish(simTime(s.time)); });
+  }
+  ~ClockShare() { world_.removeOnStep(id_); }
+  ClockShare(const ClockShare&) = delete;
+  ClockShare& operator=(const ClockShare&) = delete;
+  [[nodiscard]] int fd() const { return writer_->fd(); }
+
+ private:
+  static runtime::StatechartDuration simTime(double seconds) {
+    return std::chrono::duration_cast<runtime::StatechartDuration>(
+        std::chrono::duration<double>(seconds));
+  }
+  sim::World& world_;
+  std::unique_ptr<runtime::SharedClockWriter> writer_;
+  int id_ = 0;
+};
 
 // With --scenario, only the components the scenario starts resolve a Proxy; a state using
 // another one fails naming its proxy key.
@@ -42,6 +68,15 @@ class OdeSimRun : public SimRun {
     scenario_ = std::make_unique<ScenarioComponents>(*session_, std::move(started));
   }
   void record(std::unique_ptr<SimRecord> record) { record_ = std::move(record); }
+  [[nodiscard]] runtime::ConditionService& conditions() override { return session_->conditions(); }
+  bool shareClock(std::string& error) override {
+    auto writer = runtime::SharedClockWriter::create(error);
+    if (!writer) return false;
+    clock_ = std::make_unique<ClockShare>(session_->world(), std::move(writer));
+    // Before the offerers start (and before the Ice threads that could read the environment).
+    setenv(runtime::kSharedClockEnv, std::to_string(clock_->fd()).c_str(), 1);
+    return true;
+  }
   void attach(runtime::Statechart& chart) override {
     chart.setConditionService(&session_->conditions());
     chart.setDatafieldSource(&session_->conditions());
@@ -64,6 +99,7 @@ class OdeSimRun : public SimRun {
   std::unique_ptr<sim::SimSession> session_;
   std::unique_ptr<ScenarioComponents> scenario_;
   std::unique_ptr<SimRecord> record_;  // declared after the session: unregisters first
+  std::unique_ptr<ClockShare> clock_;  // so does this
 };
 
 }  // namespace

@@ -20,6 +20,11 @@ class SimRun {
   [[nodiscard]] virtual const runtime::ComponentDirectory* components() const = 0;
   // Before chart.start(): conditions and DataField mappings go to the simulated observers.
   virtual void attach(runtime::Statechart& chart) = 0;
+  // The simulated observers' condition handler (served to offerers by --sim-offerers).
+  [[nodiscard]] virtual runtime::ConditionService& conditions() = 0;
+  // For --sim-offerers: publishes the simulated time to the processes started from here on
+  // (runtime/SharedClock.h), so that their timeouts run on it too. False with `error` set.
+  virtual bool shareClock(std::string& error) = 0;
   // After the run: stops the simulation (reporting a physics error on stderr).
   virtual void stop() = 0;
   // Prints the robot's joints and the objects' positions, after the result.

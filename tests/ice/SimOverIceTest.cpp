@@ -25,8 +25,9 @@ double numberAfter(const std::string& text, const std::string& prefix) {
   return std::stod(text.substr(at + prefix.size()));
 }
 
-// Runs the chart with the simulation in scc run; returns its exit status and log.
-std::pair<int, std::string> runHandOverIce(const std::vector<std::string>& extra) {
+// Runs the chart `state` with the simulation in scc run; returns its exit status and log.
+std::pair<int, std::string> runHandOverIce(const std::vector<std::string>& extra,
+                                           const std::string& state = "HandOverIce") {
   test::TempDir tmp;
   const std::string log = tmp.file("run.log");
   const std::string group =
@@ -41,13 +42,11 @@ std::pair<int, std::string> runHandOverIce(const std::vector<std::string>& extra
       "--sim-speed",
       "max",
       "--timeout-ms",
-      "60000",
-      "-i",
-      "hand=\"Gripper\"",
-      "-i",
-      "finger=\"gripper_finger_joint_l\""};
+      "60000"};
+  if (state != "TimeoutOverIce")  // the states of the YouBot's gripper
+    args.insert(args.end(), {"-i", "hand=\"Gripper\"", "-i", "finger=\"gripper_finger_joint_l\""});
   args.insert(args.end(), extra.begin(), extra.end());
-  args.insert(args.end(), {group, "HandOverIce"});
+  args.insert(args.end(), {group, state});
   pid_t pid = test::spawnSccRun(args, log);
   if (pid <= 0) return {-1, "cannot spawn scc"};
   int status = 0;
@@ -82,6 +81,44 @@ TEST(SimOverIce, AnOffererGroupUsesTheHandAndAnObserverOfASimulationInAnotherPro
   const double runPid = numberAfter(log, "scc-run-pid ");
   EXPECT_GT(statePid, 0) << log;
   EXPECT_NE(statePid, runPid) << log;
+}
+
+// A state in an offerer installs a condition on the simulation's KinematicUnitObserver (over
+// Ice: the handler is in scc run) and ends only by its event: the finger crossed 20 mm while
+// the hand opened. Before conditions travelled, installing failed the state ("no observers run").
+TEST(SimOverIce, AnOffererStateWaitsForAConditionOnTheSimulationsObserver) {
+  auto [status, log] =
+      runHandOverIce({"--sim-offerers", "-i", "openedAbove=20.0"}, "ConditionOverIce");
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_THAT(log, HasSubstr("end state: Success"));
+  EXPECT_THAT(log, HasSubstr("conditionHandler (ConditionHandler)"));
+  const double before = numberAfter(log, "output before = ");
+  const double atEvent = numberAfter(log, "output atEvent = ");
+  EXPECT_LT(before, 20.0) << "the finger was open before the condition was installed\n" << log;
+  // The event fired once the observer saw the finger past 20 mm: read right after, it is past
+  // that, and not yet all the way (30 mm) unless the hand was quicker than the event.
+  EXPECT_GT(atEvent, 20.0) << log;
+  EXPECT_LE(atEvent, 31.0) << log;
+  EXPECT_NE(numberAfter(log, "output pid = "), numberAfter(log, "scc-run-pid ")) << log;
+}
+
+// An offerer's timeout runs on the simulation's time, which scc run shares with it: the state's
+// own clock readings are simulated seconds (at most the simulation's time at the end; wall
+// time, the steady clock's, would be far off), and its 3000 ms timeout spans 3 simulated s.
+TEST(SimOverIce, AnOfferersTimeoutRunsOnTheSimulatedTime) {
+  auto [status, log] =
+      runHandOverIce({"--sim-offerers", "-i", "durationMs=3000"}, "TimeoutOverIce");
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_THAT(log, HasSubstr("end state: Success"));
+  const double enteredAt = numberAfter(log, "output enteredAt = ");
+  const double leftAt = numberAfter(log, "output leftAt = ");
+  const double simEnd = numberAfter(log, "sim: time ");
+  EXPECT_GE(leftAt - enteredAt, 3.0) << log;
+  // Its timer polls the clock on wall time, so at --sim-speed max on a busy machine it fires
+  // some simulated time late (0.06 s on a quiet one); a wall-time timer let 250 s pass.
+  EXPECT_LT(leftAt - enteredAt, 10.0) << log;
+  EXPECT_GE(enteredAt, 0.0) << log;
+  EXPECT_LE(leftAt, simEnd) << "the offerer's clock is not the simulation's\n" << log;
 }
 
 // Without --sim-offerers the group runs next to the simulation, in scc run (the default for a

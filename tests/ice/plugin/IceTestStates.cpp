@@ -8,7 +8,9 @@
 #include <string>
 #include <thread>
 
+#include "runtime/Condition.h"
 #include "runtime/Plugin.h"
+#include "runtime/StatechartClock.h"
 #include "runtime/StatechartContext.h"
 #include "runtime/UserState.h"
 #include "runtime/components/HandUnit.h"
@@ -106,6 +108,50 @@ class OpenCloseAndRead : public scc::runtime::UserState {
   }
 };
 
+// Opens the hand and waits for the observer's condition (installed from this process, which
+// under --sim-offerers is not the observer's) to say the finger is open; no polling here.
+class OpenUntilCondition : public scc::runtime::UserState {
+ public:
+  void onEnter() override {
+    auto hand = getContext().getComponent<scc::components::HandUnit>("RobotAPIInterfaces.handUnit");
+    observer_ = getContext().getComponent<scc::components::KinematicUnitObserver>(
+        "RobotAPIInterfaces.kinematicUnitObserver");
+    const auto finger = getInput<std::string>("finger");
+    setOutput("before", read(finger));
+    setOutput("pid", static_cast<int>(getpid()));
+    installCondition(
+        "Opened", scc::runtime::Literal(observer_->observerName(), "jointangles", finger, "larger",
+                                        {double(getInput<float>("openedAbove"))}));
+    hand->open(getInput<std::string>("hand"));
+  }
+  void onExit() override { setOutput("atEvent", read(getInput<std::string>("finger"))); }
+
+ private:
+  float read(const std::string& finger) const {
+    auto v = observer_->getDatafield("jointangles", finger);
+    if (!v || !v->get<float>())
+      throw std::runtime_error("no float datafield jointangles." + finger);
+    return *v->get<float>();
+  }
+  std::shared_ptr<scc::components::KinematicUnitObserver> observer_;
+};
+
+// Waits for its timeout and says when, on this process's statechart clock: under
+// --sim-offerers the simulation's time, shared by scc run (runtime/SharedClock.h).
+class TimedWait : public scc::runtime::UserState {
+ public:
+  void onEnter() override {
+    setOutput("enteredAt", now());
+    setTimeoutEvent(getInput<int>("durationMs"), "Elapsed");
+  }
+  void onExit() override { setOutput("leftAt", now()); }
+
+ private:
+  static double now() {
+    return std::chrono::duration<double>(scc::runtime::statechartNow()).count();
+  }
+};
+
 }  // namespace IceSimHandGroup
 
 SCC_STATECHART_PLUGIN(registry) {
@@ -113,6 +159,8 @@ SCC_STATECHART_PLUGIN(registry) {
   registry.add<IceRemoteGroup::Hold>("IceRemoteGroup", "Hold");
   registry.add<IceComponentGroup::CountJoints>("IceComponentGroup", "CountJoints");
   registry.add<IceSimHandGroup::OpenCloseAndRead>("IceSimHandGroup", "OpenCloseAndRead");
+  registry.add<IceSimHandGroup::OpenUntilCondition>("IceSimHandGroup", "OpenUntilCondition");
+  registry.add<IceSimHandGroup::TimedWait>("IceSimHandGroup", "TimedWait");
   for (int k = 1; k <= 8; ++k)
     registry.add<IceRemoteGroup::Tally>("IceRemoteGroup", "Tally" + std::to_string(k));
 }

@@ -1,0 +1,61 @@
+#pragma once
+// Conditions over Ice (Conditions.ice): the servant that lets states of other processes install
+// conditions on this process's condition handler, and the ConditionService an offerer's charts
+// use for it. The term's $-arguments are resolved where the state is, at installing, as the
+// condition handler does in-process; the term is evaluated where the observers are.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include <Ice/Ice.h>
+
+#include "runtime/Statechart.h"
+#include "runtime/ice/Conditions.h"
+
+namespace scc::wire {
+
+// The well-known identity under which scc run --sim-offerers serves its condition handler.
+inline constexpr const char* kConditionHandlerIdentity = "conditionHandler";
+
+// `local` (the simulation's ConditionHandler) must outlive the servant's adapter.
+std::shared_ptr<ConditionHandler> makeConditionHandlerServant(runtime::ConditionService& local);
+
+class RemoteConditionService : public runtime::ConditionService {
+ public:
+  // Finds the handler through `communicator`'s locator; null if it does not answer within
+  // `timeout` (no process serves conditions: installing then fails as without observers). The
+  // listener for firings goes on `adapter`, which the caller activates.
+  static std::unique_ptr<RemoteConditionService> connect(
+      const std::shared_ptr<Ice::Communicator>& communicator,
+      const std::shared_ptr<Ice::ObjectAdapter>& adapter, std::chrono::milliseconds timeout);
+  ~RemoteConditionService() override;
+  RemoteConditionService(const RemoteConditionService&) = delete;
+  RemoteConditionService& operator=(const RemoteConditionService&) = delete;
+
+  std::uint64_t install(const runtime::ConditionSpec& spec, const runtime::ConditionOwner& owner,
+                        std::function<void()> fire, std::string& error) override;
+  void remove(std::uint64_t handle) override;
+
+  // Called by the listener servant (an Ice thread).
+  void fired(Ice::Long cookie);
+
+ private:
+  RemoteConditionService(std::shared_ptr<ConditionHandlerPrx> handler,
+                         std::shared_ptr<Ice::ObjectAdapter> adapter);
+
+  std::shared_ptr<ConditionHandlerPrx> handler_;
+  std::shared_ptr<Ice::ObjectAdapter> adapter_;
+  std::shared_ptr<ConditionListenerPrx> listener_;
+  Ice::Identity listenerId_;
+  struct Installed {
+    std::function<void()> fire;
+    Ice::Long remoteHandle = 0;
+  };
+  std::mutex mutex_;
+  std::map<Ice::Long, Installed> installed_;  // by cookie, which is our handle
+  Ice::Long nextCookie_ = 1;
+};
+
+}  // namespace scc::wire
