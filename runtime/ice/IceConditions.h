@@ -3,11 +3,13 @@
 // conditions on this process's condition handler, and the ConditionService an offerer's charts
 // use for it. The term's $-arguments are resolved where the state is, at installing, as the
 // condition handler does in-process; the term is evaluated where the observers are.
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <string>
 
 #include <Ice/Ice.h>
 
