@@ -1,5 +1,7 @@
 #include "runtime/ice/IceConditions.h"
 
+#include <atomic>
+
 #include "runtime/ice/ComponentWire.h"
 #include "scc/model/ConditionExpression.h"
 
@@ -25,18 +27,32 @@ class ConditionHandlerServant : public ConditionHandler {
       if (it == parameters.end()) return std::nullopt;
       return toValue(it->second);
     };
-    // One-way on the handler's dispatcher thread: a listener that is gone (its offerer ended
-    // without removing) costs a failed send, not a stuck handler.
-    auto fire = [listener = listener->ice_oneway(), cookie] {
+    // Asynchronous, from the handler's dispatcher thread: a slow listener holds up nothing. A
+    // listener that is gone for good (its offerer crashed or ended without removing: no such
+    // object, or nobody listens at its address) takes its condition with it, so that dead
+    // offerers' literals are not evaluated for the rest of the run.
+    auto handle = std::make_shared<std::atomic<std::uint64_t>>(0);
+    auto fire = [&local = local_, listener, cookie, handle] {
+      auto gone = [&local, handle](std::exception_ptr e) {
+        try {
+          std::rethrow_exception(std::move(e));
+        } catch (const Ice::ObjectNotExistException&) {
+          local.remove(handle->load());
+        } catch (const Ice::ConnectFailedException&) {
+          local.remove(handle->load());
+        } catch (const Ice::Exception&) {  // NOLINT(bugprone-empty-catch): maybe transient
+        }
+      };
       try {
-        listener->firedAsync(cookie);
-      } catch (const Ice::Exception&) {  // NOLINT(bugprone-empty-catch): see above
+        listener->firedAsync(cookie, nullptr, gone);
+      } catch (const Ice::CommunicatorDestroyedException&) {  // NOLINT(bugprone-empty-catch)
       }
     };
     std::string error;
-    std::uint64_t handle = local_.install(spec, owner, std::move(fire), error);
-    if (handle == 0) throw ConditionRefused(error);
-    return static_cast<Ice::Long>(handle);
+    std::uint64_t installed = local_.install(spec, owner, std::move(fire), error);
+    if (installed == 0) throw ConditionRefused(error);
+    handle->store(installed);
+    return static_cast<Ice::Long>(installed);
   }
 
   void remove(Ice::Long handle, const Ice::Current&) override {
@@ -64,10 +80,11 @@ std::shared_ptr<ConditionHandler> makeConditionHandlerServant(runtime::Condition
 
 std::unique_ptr<RemoteConditionService> RemoteConditionService::connect(
     const std::shared_ptr<Ice::Communicator>& communicator,
-    const std::shared_ptr<Ice::ObjectAdapter>& adapter, std::chrono::milliseconds timeout) {
+    const std::shared_ptr<Ice::ObjectAdapter>& adapter, std::chrono::milliseconds timeout,
+    const std::string& proxy) {
   try {
-    auto base = communicator->stringToProxy(kConditionHandlerIdentity)
-                    ->ice_invocationTimeout(static_cast<int>(timeout.count()));
+    auto base = communicator->stringToProxy(proxy)->ice_invocationTimeout(
+        static_cast<int>(timeout.count()));
     auto handler = Ice::checkedCast<ConditionHandlerPrx>(base);
     if (!handler) return nullptr;
     return std::unique_ptr<RemoteConditionService>(

@@ -21,17 +21,20 @@ namespace scc::wire {
 // The well-known identity under which scc run --sim-offerers serves its condition handler.
 inline constexpr const char* kConditionHandlerIdentity = "conditionHandler";
 
-// `local` (the simulation's ConditionHandler) must outlive the servant's adapter.
+// `local` (the simulation's ConditionHandler) must outlive the servant's adapter and the
+// communicator of its proxies (a firing's reply may still come in while it shuts down).
 std::shared_ptr<ConditionHandler> makeConditionHandlerServant(runtime::ConditionService& local);
 
 class RemoteConditionService : public runtime::ConditionService {
  public:
-  // Finds the handler through `communicator`'s locator; null if it does not answer within
-  // `timeout` (no process serves conditions: installing then fails as without observers). The
-  // listener for firings goes on `adapter`, which the caller activates.
+  // Finds the handler (`proxy`; by default the well-known object, through `communicator`'s
+  // locator); null if it does not answer within `timeout` (no process serves conditions:
+  // installing then fails as without observers). The listener for firings goes on `adapter`,
+  // which the caller activates.
   static std::unique_ptr<RemoteConditionService> connect(
       const std::shared_ptr<Ice::Communicator>& communicator,
-      const std::shared_ptr<Ice::ObjectAdapter>& adapter, std::chrono::milliseconds timeout);
+      const std::shared_ptr<Ice::ObjectAdapter>& adapter, std::chrono::milliseconds timeout,
+      const std::string& proxy = kConditionHandlerIdentity);
   ~RemoteConditionService() override;
   RemoteConditionService(const RemoteConditionService&) = delete;
   RemoteConditionService& operator=(const RemoteConditionService&) = delete;
