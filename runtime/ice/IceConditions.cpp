@@ -78,28 +78,36 @@ std::shared_ptr<ConditionHandler> makeConditionHandlerServant(runtime::Condition
   return std::make_shared<ConditionHandlerServant>(local);
 }
 
-std::unique_ptr<RemoteConditionService> RemoteConditionService::connect(
-    const std::shared_ptr<Ice::Communicator>& communicator,
-    const std::shared_ptr<Ice::ObjectAdapter>& adapter, std::chrono::milliseconds timeout,
-    const std::string& proxy) {
-  try {
-    auto base = communicator->stringToProxy(proxy)->ice_invocationTimeout(
-        static_cast<int>(timeout.count()));
-    auto handler = Ice::checkedCast<ConditionHandlerPrx>(base);
-    if (!handler) return nullptr;
-    return std::unique_ptr<RemoteConditionService>(
-        new RemoteConditionService(handler->ice_invocationTimeout(-1), adapter));
-  } catch (const Ice::Exception&) {
-    return nullptr;  // not served (no locator, or no simulation behind it)
-  }
-}
-
-RemoteConditionService::RemoteConditionService(std::shared_ptr<ConditionHandlerPrx> handler,
-                                               std::shared_ptr<Ice::ObjectAdapter> adapter)
-    : handler_(std::move(handler)), adapter_(std::move(adapter)) {
+RemoteConditionService::RemoteConditionService(std::shared_ptr<Ice::Communicator> communicator,
+                                               std::shared_ptr<Ice::ObjectAdapter> adapter,
+                                               std::string proxy, std::chrono::milliseconds timeout)
+    : communicator_(std::move(communicator)),
+      proxy_(std::move(proxy)),
+      timeout_(timeout),
+      adapter_(std::move(adapter)) {
   listenerId_ = Ice::stringToIdentity(Ice::generateUUID());
   listener_ = Ice::uncheckedCast<ConditionListenerPrx>(
       adapter_->add(std::make_shared<ListenerServant>(*this), listenerId_));
+}
+
+std::shared_ptr<ConditionHandlerPrx> RemoteConditionService::handler(std::string& error) {
+  std::call_once(lookedUp_, [this] {
+    try {
+      auto base = communicator_->stringToProxy(proxy_)->ice_invocationTimeout(
+          static_cast<int>(timeout_.count()));
+      if (auto h = Ice::checkedCast<ConditionHandlerPrx>(base))
+        handler_ = h->ice_invocationTimeout(-1);
+    } catch (const Ice::Exception& e) {
+      lookupError_ = std::string(": ") + e.what();
+    }
+  });
+  if (!handler_) {
+    error =
+        "no observers run here, and no process serves conditions to this one (scc run "
+        "--sim-offerers does)" +
+        lookupError_;
+  }
+  return handler_;
 }
 
 RemoteConditionService::~RemoteConditionService() {
@@ -120,6 +128,8 @@ std::uint64_t RemoteConditionService::install(const runtime::ConditionSpec& spec
       if (v) parameters[a.text] = toIce(*v);  // a missing one: the handler names it
     }
   }
+  std::shared_ptr<ConditionHandlerPrx> handlerPrx = handler(error);
+  if (!handlerPrx) return 0;
   Ice::Long cookie = 0;
   {
     std::lock_guard lock(mutex_);
@@ -128,7 +138,7 @@ std::uint64_t RemoteConditionService::install(const runtime::ConditionSpec& spec
   }
   try {
     Ice::Long handle =
-        handler_->install(owner.statePath, spec.expression, parameters, cookie, listener_);
+        handlerPrx->install(owner.statePath, spec.expression, parameters, cookie, listener_);
     bool removed = false;
     {
       std::lock_guard lock(mutex_);
@@ -136,7 +146,7 @@ std::uint64_t RemoteConditionService::install(const runtime::ConditionSpec& spec
       removed = it == installed_.end();  // the state was left while we installed
       if (!removed) it->second.remoteHandle = handle;
     }
-    if (removed) handler_->removeAsync(handle);
+    if (removed) handlerPrx->removeAsync(handle);
     return static_cast<std::uint64_t>(cookie);
   } catch (const ConditionRefused& e) {
     error = e.reason;

@@ -27,14 +27,14 @@ std::shared_ptr<ConditionHandler> makeConditionHandlerServant(runtime::Condition
 
 class RemoteConditionService : public runtime::ConditionService {
  public:
-  // Finds the handler (`proxy`; by default the well-known object, through `communicator`'s
-  // locator); null if it does not answer within `timeout` (no process serves conditions:
-  // installing then fails as without observers). The listener for firings goes on `adapter`,
-  // which the caller activates.
-  static std::unique_ptr<RemoteConditionService> connect(
-      const std::shared_ptr<Ice::Communicator>& communicator,
-      const std::shared_ptr<Ice::ObjectAdapter>& adapter, std::chrono::milliseconds timeout,
-      const std::string& proxy = kConditionHandlerIdentity);
+  // The handler is `proxy` (by default the well-known object, found through `communicator`'s
+  // locator), looked up at the first install, not before: most offerers install no condition.
+  // Where nobody serves it (no scc run --sim-offerers behind the locator), installing fails
+  // saying so, as it does without observers. The listener for firings goes on `adapter`.
+  RemoteConditionService(std::shared_ptr<Ice::Communicator> communicator,
+                         std::shared_ptr<Ice::ObjectAdapter> adapter,
+                         std::string proxy = kConditionHandlerIdentity,
+                         std::chrono::milliseconds timeout = std::chrono::milliseconds(2000));
   ~RemoteConditionService() override;
   RemoteConditionService(const RemoteConditionService&) = delete;
   RemoteConditionService& operator=(const RemoteConditionService&) = delete;
@@ -47,10 +47,15 @@ class RemoteConditionService : public runtime::ConditionService {
   void fired(Ice::Long cookie);
 
  private:
-  RemoteConditionService(std::shared_ptr<ConditionHandlerPrx> handler,
-                         std::shared_ptr<Ice::ObjectAdapter> adapter);
+  // The handler, looked up once; null (with `error` set) where nobody serves it.
+  std::shared_ptr<ConditionHandlerPrx> handler(std::string& error);
 
-  std::shared_ptr<ConditionHandlerPrx> handler_;
+  std::shared_ptr<Ice::Communicator> communicator_;
+  std::string proxy_;
+  std::chrono::milliseconds timeout_;
+  std::once_flag lookedUp_;
+  std::shared_ptr<ConditionHandlerPrx> handler_;  // set once by handler()
+  std::string lookupError_;
   std::shared_ptr<Ice::ObjectAdapter> adapter_;
   std::shared_ptr<ConditionListenerPrx> listener_;
   Ice::Identity listenerId_;

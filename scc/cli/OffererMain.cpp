@@ -200,9 +200,8 @@ int serve(int argc, char** argv, const sigset_t& signals) {
     adapter = communicator->createObjectAdapter("Offerer");
     adapter->add(servant, Ice::stringToIdentity(wire::offererName(o.group)));
     // The observers' process (scc run --sim-offerers) takes our states' conditions.
-    conditions = wire::RemoteConditionService::connect(communicator, adapter,
-                                                       std::chrono::milliseconds(2000));
-    if (conditions) runner.setConditionService(conditions.get());
+    conditions = std::make_unique<wire::RemoteConditionService>(communicator, adapter);
+    runner.setConditionService(conditions.get());
     adapter->activate();  // registers with the locator: callers can reach us from here on
   } catch (const Ice::Exception& e) {
     std::cerr << "scc-offerer: cannot offer group '" << o.group << "': " << e.what() << '\n';

@@ -45,8 +45,8 @@ class IceConditions : public ::testing::Test {
     serverAdapter->activate();
     client = wire::makeCommunicator();
     clientAdapter = client->createObjectAdapterWithEndpoints("", "tcp -h 127.0.0.1 -p 0");
-    service = wire::RemoteConditionService::connect(client, clientAdapter, 2000ms,
-                                                    server->proxyToString(proxy));
+    service = std::make_unique<wire::RemoteConditionService>(client, clientAdapter,
+                                                             server->proxyToString(proxy));
     clientAdapter->activate();
   }
   ~IceConditions() override {
@@ -74,7 +74,6 @@ class IceConditions : public ::testing::Test {
 };
 
 TEST_F(IceConditions, AConditionFiresIntoTheInstallingProcessAndGoesWhenRemoved) {
-  ASSERT_NE(service, nullptr);
   std::string error;
   std::uint64_t id = service->install(
       spec("ForceTorqueObserver.forces.\"TCP R\" larger($limit)"), owner, [&] { ++fired; }, error);
@@ -96,7 +95,6 @@ TEST_F(IceConditions, AConditionFiresIntoTheInstallingProcessAndGoesWhenRemoved)
 }
 
 TEST_F(IceConditions, ARefusedConditionSaysWhyInTheInstallingProcess) {
-  ASSERT_NE(service, nullptr);
   std::string error;
   EXPECT_EQ(service->install(
                 spec("NoSuchObserver.forces.x larger(1)"), owner, [] {}, error),
@@ -114,7 +112,6 @@ TEST_F(IceConditions, ARefusedConditionSaysWhyInTheInstallingProcess) {
 // next firing finds nobody and the handler drops the condition, rather than evaluating a dead
 // state's literals for the rest of the run.
 TEST_F(IceConditions, AConditionWhoseInstallerIsGoneIsDroppedAtItsNextFiring) {
-  ASSERT_NE(service, nullptr);
   std::string error;
   ASSERT_NE(
       service->install(
@@ -129,11 +126,16 @@ TEST_F(IceConditions, AConditionWhoseInstallerIsGoneIsDroppedAtItsNextFiring) {
   EXPECT_EQ(fired.load(), 0);
 }
 
-TEST(IceConditionsConnect, WithoutAHandlerThereIsNoService) {
+TEST(IceConditionsLookup, WithoutAHandlerInstallingFailsSayingWhy) {
   auto client = wire::makeCommunicator();
   auto adapter = client->createObjectAdapterWithEndpoints("", "tcp -h 127.0.0.1 -p 0");
-  // No locator: the well-known object cannot be found, at once.
-  EXPECT_EQ(wire::RemoteConditionService::connect(client, adapter, 2000ms), nullptr);
+  // No locator: the well-known object cannot be found.
+  wire::RemoteConditionService service(client, adapter);
+  std::string error;
+  EXPECT_EQ(service.install(
+                spec("ForceTorqueObserver.forces.x larger(1)"), {}, [] {}, error),
+            0U);
+  EXPECT_NE(error.find("no process serves conditions"), std::string::npos) << error;
   client->destroy();
 }
 
