@@ -41,7 +41,7 @@ set(SCC_SOURCE_PACKAGES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/packages")
 
 add_subdirectory(schemas)
 add_subdirectory(scc)
-add_subdirectory(runtime)
+add_subdirectory(scc/runtime)
 if(SCC_WITH_SIM)
   add_subdirectory(sim_ode)
 endif()
@@ -73,7 +73,26 @@ install(DIRECTORY man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING P
 install(DIRECTORY man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man5 FILES_MATCHING PATTERN "*.5")
 
 # find_package(scc CONFIG): headers, the exported libraries and scc_add_statechart_group().
-install(DIRECTORY scc runtime DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/scc FILES_MATCHING PATTERN "*.h" PATTERN "*.def")
+# The headers are the user's API: what generated code and a state's author include, as
+# <scc/runtime/...>, and what those include in turn. Nothing that needs Clang, the CLI or
+# Slice output. gen.install-and-build-out-of-tree compiles each installed header alone, so a
+# header missing from this list fails there.
+set(SCC_PUBLIC_HEADERS
+    scc/model/ConditionExpression.h scc/model/Conversion.h scc/model/Type.h scc/model/Value.h
+    scc/support/Expected.h
+    scc/runtime/Condition.h scc/runtime/Event.h scc/runtime/GeneratedAccess.h scc/runtime/GeneratedState.h
+    scc/runtime/Plugin.h scc/runtime/Program.h scc/runtime/StateRegistry.h scc/runtime/StatechartClock.h
+    scc/runtime/StatechartContext.h scc/runtime/Types.h scc/runtime/UserState.h
+    scc/runtime/components/ForceTorqueObserver.h scc/runtime/components/HandUnit.h
+    scc/runtime/components/KinematicUnit.h scc/runtime/components/KinematicUnitObserver.h
+    scc/runtime/components/Memory.h scc/runtime/components/Misc.h scc/runtime/components/ObjectMemoryObserver.h
+    scc/runtime/components/Observer.h scc/runtime/components/PlatformUnit.h
+    scc/runtime/components/RobotStateComponent.h scc/runtime/components/Simulator.h
+    scc/runtime/components/TCPControlUnit.h)
+foreach(header IN LISTS SCC_PUBLIC_HEADERS)
+  get_filename_component(dir ${header} DIRECTORY)
+  install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir})
+endforeach()
 install(EXPORT sccTargets NAMESPACE scc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scc)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/sccConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sccConfig.cmake

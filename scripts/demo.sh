@@ -3,16 +3,21 @@
 # on the shipped examples.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
-bash scripts/build.sh
+start=$SECONDS
+bash scripts/install-deps.sh --demo
+# Only what the demo runs: scc, its offerer, the simulation and the example plugins (no tests,
+# benchmarks or Clang tooling; scripts/test.sh builds those into the same folder).
+bash scripts/build.sh -DSCC_BUILD_TESTS=OFF -DSCC_BUILD_BENCH=OFF -DSCC_WITH_TOOLING=OFF
 scc=build/scc/cli/scc
 ex=examples
 say() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
 
 say "scc validate: the shipped example packages are clean"
+# Waving and Planning use the skills of RobotSkills through RemoteStates: it is on their package path.
 for d in $ex/*/; do
   [[ "$d" == */broken/ || ! -d "$d/source" ]] && continue
-  $scc validate "$d" && echo "$d: no diagnostics"
+  $scc validate -P $ex/RobotSkills "$d"
+  echo "$d: no diagnostics"
 done
 
 say "scc validate on a broken example: compiler-style diagnostics"
@@ -35,3 +40,5 @@ say "scc run on a simulated robot: the YouBot picks the cube from the table and 
 # states (MoveJoints, OpenHand, CloseHand) whose user code talks to the simulated units.
 $scc run --scene $ex/robots/youbot-table.scene.json --sim-speed max --plugin-path build/examples/plugins \
   $ex/RobotSkills/source/RobotSkills/statecharts/PickAndPlaceGroup/PickAndPlaceGroup.scgxml PickAndPlace
+
+say "done in $((SECONDS - start)) s (packages, build and demo)"

@@ -1,28 +1,39 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package scc needs to build, test, benchmark and run its demo.
+# Installs the Debian 12 packages scc needs. Every package here is used by a target, a test or
+# the demo; the comment says by which.
+#   install-deps.sh          everything: build, tests, benchmarks (scripts/test.sh, CI)
+#   install-deps.sh --demo   only what scripts/demo.sh builds and runs (no Clang, no test tools)
 # Idempotent: it asks dpkg first and prints nothing when all packages are already there.
 set -euo pipefail
 
-packages=(
-  # build
-  build-essential cmake ninja-build ccache pkg-config git
-  # XML parsing and schema validation (and xmllint for the benchmark baseline)
-  libxml2-dev libxml2-utils
-  # Clang libtooling (scc clone / scc lint), clang 19 for the fuzzer and sanitizers
-  clang-19 libclang-19-dev llvm-19-dev libclang-rt-19-dev libzstd-dev clang-format-19
-  # maths, simulation, robot models
+demo=(
+  # build: compilers, CMake with Ninja and ccache; pkg-config finds ODE (sim_ode/CMakeLists.txt)
+  build-essential cmake ninja-build ccache pkg-config
+  # XML parsing and schema validation (scc/io)
+  libxml2-dev
+  # maths, simulation, robot models (sim_ode/, the demo's robot)
   libeigen3-dev libode-dev liburdfdom-dev
-  # CLI, JSON, templates, live monitor
-  libcli11-dev nlohmann-json3-dev libkainjow-mustache-dev libcpp-httplib-dev
+  # CLI (scc/cli), JSON (values, traces), templates (scc generate)
+  libcli11-dev nlohmann-json3-dev libkainjow-mustache-dev
   # the allocator of the scc executables (scc generate and validate allocate per XML node)
   libmimalloc-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev libboost-dev python3 hyperfine
-  # distribution
-  libzeroc-ice-dev zeroc-ice-compilers zeroc-icegrid zeroc-ice-utils iproute2
-  # statechart pictures (scc dot)
-  graphviz
+  # distribution: the Ice runtime and slice2cpp (scc/runtime/ice; scc run's offerers)
+  libzeroc-ice-dev zeroc-ice-compilers
 )
+full=(
+  # Clang libtooling (scc clone / scc lint; LLVM's CMake package needs zstd), clang 19 and its
+  # runtime for the sanitizer builds of tests/runtime and the fuzz targets
+  clang-19 libclang-19-dev llvm-19-dev libzstd-dev libclang-rt-19-dev
+  # tests: GoogleTest, python3 (tests/sim scripts, tests/fuzz corpus), IceGrid and icegridadmin
+  # with network namespaces (tests/ice/scripts/icegrid-netns.sh, tests/cli/deploy)
+  libgtest-dev libgmock-dev python3 zeroc-icegrid zeroc-ice-utils iproute2
+  # benchmarks (bench/): Google Benchmark, Boost.Statechart as the runtime's baseline, hyperfine
+  # and xmllint as the validate and generate baselines
+  libbenchmark-dev libboost-dev hyperfine libxml2-utils
+)
+
+packages=("${demo[@]}")
+[[ "${1:-}" == --demo ]] || packages+=("${full[@]}")
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,12 +1,32 @@
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
-# The real ArmarX samples are read where they are (they must not be copied or edited).
+# The real ArmarX samples are read where they are (they must not be copied or edited). A clone
+# alone has none: their tests are then left out, and configure says so. CI (CI set in the
+# environment, or SCC_REQUIRE_SAMPLES=ON) must not lose them silently: there a missing folder is
+# an error.
 set(SCC_SAMPLES_DIR "${PROJECT_SOURCE_DIR}/../shared/armarx-samples" CACHE PATH "The real ArmarX statechart samples")
 get_filename_component(SCC_SAMPLES_DIR "${SCC_SAMPLES_DIR}" ABSOLUTE)
-if(NOT EXISTS "${SCC_SAMPLES_DIR}/MANIFEST.txt")
-  message(FATAL_ERROR "ArmarX samples not found at ${SCC_SAMPLES_DIR}; set SCC_SAMPLES_DIR")
+set(require_samples OFF)
+if("$ENV{CI}" MATCHES "^(1|[Tt][Rr][Uu][Ee]|[Yy][Ee][Ss]|[Oo][Nn])$")
+  set(require_samples ON)
 endif()
+option(SCC_REQUIRE_SAMPLES "Fail to configure when the ArmarX samples are missing (default: on when CI is set)" ${require_samples})
+if(EXISTS "${SCC_SAMPLES_DIR}/MANIFEST.txt")
+  set(SCC_HAVE_SAMPLES ON)
+elseif(SCC_REQUIRE_SAMPLES)
+  message(FATAL_ERROR "ArmarX samples not found at ${SCC_SAMPLES_DIR} (no MANIFEST.txt), and they are required "
+                      "(SCC_REQUIRE_SAMPLES, on under CI). Set -DSCC_SAMPLES_DIR=<folder of the samples>.")
+else()
+  set(SCC_HAVE_SAMPLES OFF)
+endif()
+# tests/cli and tests/gen count what they leave out into this property; the line is printed last.
+set_property(GLOBAL PROPERTY SCC_SAMPLE_TESTS_LEFT_OUT 0)
+function(scc_leave_out_sample_tests n)
+  get_property(count GLOBAL PROPERTY SCC_SAMPLE_TESTS_LEFT_OUT)
+  math(EXPR count "${count} + ${n}")
+  set_property(GLOBAL PROPERTY SCC_SAMPLE_TESTS_LEFT_OUT ${count})
+endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(cli)
@@ -16,4 +36,10 @@ add_subdirectory(clone)
 add_subdirectory(ice)
 if(SCC_WITH_SIM)
   add_subdirectory(sim)
+endif()
+
+if(NOT SCC_HAVE_SAMPLES)
+  get_property(left_out GLOBAL PROPERTY SCC_SAMPLE_TESTS_LEFT_OUT)
+  message(STATUS "ArmarX samples not found at ${SCC_SAMPLES_DIR}: ${left_out} tests over the real samples are "
+                 "left out; set -DSCC_SAMPLES_DIR=<folder with MANIFEST.txt> to run them")
 endif()

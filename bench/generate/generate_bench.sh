@@ -47,10 +47,10 @@ eigen=$(pkg-config --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)
 flags="-std=c++20 -O2 -I$src $eigen"
 mapfile -t headers < <(find "$work/gen" -name '*.generated.h' ! -name '*StatechartContext*' | sort | head -n "$K")
 {
-  echo '#include <runtime/GeneratedState.h>'
+  echo '#include <scc/runtime/GeneratedState.h>'
 } > "$work/base.cpp"
 {
-  echo '#include <runtime/GeneratedState.h>'
+  echo '#include <scc/runtime/GeneratedState.h>'
   for h in "${headers[@]}"; do
     group=$(basename "$(dirname "$h")"); state=$(basename "$h" .generated.h)
     echo "#include \"$h\""
@@ -61,7 +61,7 @@ mapfile -t headers < <(find "$work/gen" -name '*.generated.h' ! -name '*Statecha
 # The same, with every accessor of every header called once (the cost when user code uses
 # all of them; unused inline accessors cost nothing).
 {
-  echo '#include <runtime/GeneratedState.h>'
+  echo '#include <scc/runtime/GeneratedState.h>'
   for h in "${headers[@]}"; do
     group=$(basename "$(dirname "$h")"); state=$(basename "$h" .generated.h)
     echo "#include \"$h\""

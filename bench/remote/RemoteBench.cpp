@@ -20,15 +20,15 @@
 #include <thread>
 #include <vector>
 
-#include "runtime/PluginLoader.h"
-#include "runtime/ProgramBuilder.h"
-#include "runtime/Statechart.h"
-#include "runtime/ice/IceRemoteStates.h"
-#include "runtime/ice/IceSetup.h"
-#include "runtime/ice/IceValues.h"
-#include "runtime/ice/LocalLocator.h"
-#include "runtime/ice/OffererLauncher.h"
 #include "scc/resolve/Workspace.h"
+#include "scc/runtime/PluginLoader.h"
+#include "scc/runtime/ProgramBuilder.h"
+#include "scc/runtime/Statechart.h"
+#include "scc/runtime/ice/IceRemoteStates.h"
+#include "scc/runtime/ice/IceSetup.h"
+#include "scc/runtime/ice/IceValues.h"
+#include "scc/runtime/ice/LocalLocator.h"
+#include "scc/runtime/ice/OffererLauncher.h"
 
 namespace {
 

@@ -14,9 +14,9 @@
 #include <boost/statechart/transition.hpp>
 
 #include "AllocationCounter.h"
-#include "runtime/ProgramBuilder.h"
-#include "runtime/Statechart.h"
 #include "scc/resolve/Workspace.h"
+#include "scc/runtime/ProgramBuilder.h"
+#include "scc/runtime/Statechart.h"
 
 namespace {
 

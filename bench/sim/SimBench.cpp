@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/observers/ConditionHandler.h"
 #include "scc/model/ConditionExpression.h"
+#include "scc/runtime/observers/ConditionHandler.h"
 #include "sim_ode/units/SimSession.h"
 
 using namespace scc;

@@ -1,6 +1,7 @@
 #pragma once
 // Internal to scc/check: what every rule needs, and the per-rule entry points.
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -39,16 +40,30 @@ public:
   const resolve::ResolvedSubstate& resolved(const model::Group& group, const model::Substate& sub);
   // The state a substate instantiates, or null (end state, dynamic, unresolved).
   const model::State* targetState(const model::Group& group, const model::Substate& sub);
-  // The profiles to check defaults for: --profile, or every profile of the tree.
-  [[nodiscard]] const std::vector<std::string>& profilesToCheck() const { return profiles_; }
-  // For each of profilesToCheck(), in the same order: the profile, its parent, ..., Root (just
-  // the profile if the tree does not know it). Computed once.
-  [[nodiscard]] const std::vector<std::vector<std::string>>& lineagesToCheck() const { return lineages_; }
+  // A profile a required input must have a value for, with its lineage (the profile, its
+  // parent, ..., Root; just the profile if the tree does not know it).
+  struct ProfileCheck {
+    std::string profile;
+    std::vector<std::string> lineage;
+  };
+  // The profiles to check the required inputs of a substate of a state of `owner` for, whose
+  // target state is in `targetGroup` (may be null). With --profile: that one. Otherwise the
+  // profiles the chart was written for: those that the defaults and configurations of the two
+  // groups name, with their descendants in the profile tree (tree order), or Root when they name
+  // none. So a chart complete for the profiles it was written for is clean (as in the ArmarX
+  // editor), and one that misses a value for one of them is not. Cached.
+  const std::vector<ProfileCheck>& profilesToCheck(const model::Group& owner,
+                                                   const model::Group* targetGroup);
 
-private:
+ private:
+  // The profiles a group's parameter defaults and configurations name (cached).
+  const std::set<std::string>& namedProfiles(const model::Group& group);
+  [[nodiscard]] ProfileCheck check(const std::string& profile) const;
+
   std::map<const model::Substate*, resolve::ResolvedSubstate> cache_;
-  std::vector<std::string> profiles_;
-  std::vector<std::vector<std::string>> lineages_;
+  std::map<const model::Group*, std::set<std::string>> named_;
+  std::map<std::pair<const model::Group*, const model::Group*>, std::vector<ProfileCheck>> checks_;
+  std::vector<ProfileCheck> only_;  // --profile
 };
 
 // "int", "Map(float)", or the text as written when the type is unknown.

@@ -23,19 +23,18 @@ bool maps(const model::ParameterMappingList& list, std::string_view input) {
   return std::any_of(list.begin(), list.end(), [&](const model::ParameterMapping& m) { return m.to == input; });
 }
 
-// The profiles (of those checked) for which `p` has no default, its own or inherited.
-std::vector<std::string> profilesWithoutDefault(const CheckContext& ctx, const model::Parameter& p) {
+// The profiles (of `checks`) for which `p` has no default, its own or inherited.
+std::vector<std::string> profilesWithoutDefault(
+    const std::vector<CheckContext::ProfileCheck>& checks, const model::Parameter& p) {
   std::vector<std::string> out;
   bool general = std::any_of(p.defaults.begin(), p.defaults.end(), [](const auto& d) { return !d.profile; });
   if (general) return out;
-  const std::vector<std::string>& profiles = ctx.profilesToCheck();
-  for (std::size_t i = 0; i < profiles.size(); ++i) {
-    const std::string& profile = profiles[i];
-    const std::vector<std::string>& lineage = ctx.lineagesToCheck()[i];
-    bool covered = std::any_of(p.defaults.begin(), p.defaults.end(), [&](const model::DefaultValue& d) {
-      return std::find(lineage.begin(), lineage.end(), *d.profile) != lineage.end();
-    });
-    if (!covered) out.push_back(profile);
+  for (const CheckContext::ProfileCheck& c : checks) {
+    bool covered =
+        std::any_of(p.defaults.begin(), p.defaults.end(), [&](const model::DefaultValue& d) {
+          return std::find(c.lineage.begin(), c.lineage.end(), *d.profile) != c.lineage.end();
+        });
+    if (!covered) out.push_back(c.profile);
   }
   return out;
 }
@@ -80,13 +79,15 @@ void checkRequiredInputs(CheckContext& ctx, const StateUnderCheck& s) {
     }
     const model::State* target = ctx.targetState(s.group, sub);
     if (target == nullptr) continue;
+    const std::vector<CheckContext::ProfileCheck>& checks =
+        ctx.profilesToCheck(s.group, ctx.resolved(s.group, sub).target.group);
     for (const model::Parameter& input : target->inputs) {
       if (input.isOptional()) continue;
       // Only an input that some way in leaves unmapped needs its defaults looked at.
       bool mappedEverywhere =
           std::all_of(ways.begin(), ways.end(), [&](const WayIn& way) { return maps(*way.mappings, input.name); });
       if (mappedEverywhere) continue;
-      std::vector<std::string> missing = profilesWithoutDefault(ctx, input);
+      std::vector<std::string> missing = profilesWithoutDefault(checks, input);
       if (missing.empty()) continue;
       for (const WayIn& way : ways) {
         if (maps(*way.mappings, input.name)) continue;

@@ -9,16 +9,67 @@ namespace scc::check {
 
 CheckContext::CheckContext(const resolve::Workspace& w, const ValidateOptions& o)
     : ws(w), options(o), diags(w.diagnostics()), sources(w.sources()) {
-  if (options.profile) {
-    profiles_.push_back(*options.profile);
-  } else {
-    profiles_ = ws.profiles().names();
+  if (options.profile) only_.push_back(check(*options.profile));
+}
+
+CheckContext::ProfileCheck CheckContext::check(const std::string& profile) const {
+  ProfileCheck c{profile, ws.profiles().lineage(profile)};
+  if (c.lineage.empty()) c.lineage.push_back(profile);
+  return c;
+}
+
+const std::set<std::string>& CheckContext::namedProfiles(const model::Group& group) {
+  auto [it, inserted] = named_.try_emplace(&group);
+  if (!inserted) return it->second;
+  std::set<std::string>& named = it->second;
+  for (const model::Configuration& c : group.configurations)
+    named.insert(c.profileName);
+  for (const model::StateEntry& entry : group.states) {
+    if (!entry.state) continue;
+    for (const auto* params : {&entry.state->inputs, &entry.state->locals, &entry.state->outputs}) {
+      for (const model::Parameter& p : *params) {
+        for (const model::DefaultValue& d : p.defaults) {
+          if (d.profile) named.insert(*d.profile);
+        }
+      }
+    }
   }
-  lineages_.reserve(profiles_.size());
-  for (const std::string& profile : profiles_) {
-    std::vector<std::string>& lineage = lineages_.emplace_back(ws.profiles().lineage(profile));
-    if (lineage.empty()) lineage.push_back(profile);
+  return named;
+}
+
+const std::vector<CheckContext::ProfileCheck>& CheckContext::profilesToCheck(
+    const model::Group& owner, const model::Group* targetGroup) {
+  if (options.profile) return only_;
+  auto [it, inserted] = checks_.try_emplace({&owner, targetGroup});
+  if (!inserted) return it->second;
+  std::set<std::string> named = namedProfiles(owner);
+  if (targetGroup != nullptr) {
+    const std::set<std::string>& more = namedProfiles(*targetGroup);
+    named.insert(more.begin(), more.end());
   }
+  // The named profiles and their descendants, in tree order; named ones the tree does not know
+  // after them (SCC1307 warns about those).
+  std::set<std::string> wanted;
+  for (const std::string& name : named) {
+    const model::Profile* p = ws.profiles().find(name);
+    if (p == nullptr) continue;
+    std::vector<const model::Profile*> todo{p};
+    while (!todo.empty()) {
+      const model::Profile* q = todo.back();
+      todo.pop_back();
+      if (wanted.insert(q->name).second)
+        todo.insert(todo.end(), q->children.begin(), q->children.end());
+    }
+  }
+  std::vector<ProfileCheck>& out = it->second;
+  for (const std::string& name : ws.profiles().names()) {
+    if (wanted.count(name) != 0) out.push_back(check(name));
+  }
+  for (const std::string& name : named) {
+    if (ws.profiles().find(name) == nullptr) out.push_back(check(name));
+  }
+  if (out.empty()) out.push_back(check(std::string(model::ProfileTree::kRoot)));
+  return out;
 }
 
 SourceLoc CheckContext::attrOffset(SourceLoc element, std::string_view name, std::size_t offset) const {

@@ -9,10 +9,10 @@
 #include <set>
 #include <thread>
 
-#include "runtime/ice/IceRemoteStates.h"
-#include "runtime/ice/IceSetup.h"
-#include "runtime/ice/LocalLocator.h"
-#include "runtime/ice/OffererLauncher.h"
+#include "scc/runtime/ice/IceRemoteStates.h"
+#include "scc/runtime/ice/IceSetup.h"
+#include "scc/runtime/ice/LocalLocator.h"
+#include "scc/runtime/ice/OffererLauncher.h"
 
 namespace scc::cli {
 namespace fs = std::filesystem;

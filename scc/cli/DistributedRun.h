@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/RemoteStates.h"
+#include "scc/runtime/RemoteStates.h"
 
 namespace Ice {
 class Communicator;

@@ -11,11 +11,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// scc's own headers (runtime/GeneratedState.h, ...): installed, or the source tree.
+// The folder that holds scc's own headers (scc/runtime/GeneratedState.h, ...): installed, or
+// the source tree.
 fs::path sccIncludeDir() {
   std::error_code ec;
-  fs::path installed = executableDir() / ".." / "include" / "scc";
-  if (fs::exists(installed / "runtime" / "GeneratedState.h", ec))
+  fs::path installed = executableDir() / ".." / "include";
+  if (fs::exists(installed / "scc" / "runtime" / "GeneratedState.h", ec))
     return fs::weakly_canonical(installed, ec);
   return SCC_SOURCE_INCLUDE_DIR;
 }

@@ -29,7 +29,7 @@ std::vector<std::string> sharedCompileFlags();
 
 // The header that every generated header includes (templates/*.generated.h.mustache), so
 // that all user code includes it: what clone precompiles once for all files.
-inline constexpr const char* kSharedHeader = "runtime/GeneratedState.h";
+inline constexpr const char* kSharedHeader = "scc/runtime/GeneratedState.h";
 
 // Generates the group's headers under `scratch` and returns the flags (absolute paths only);
 // nullopt (reported) when the group cannot be generated.

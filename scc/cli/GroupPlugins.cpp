@@ -4,7 +4,7 @@
 #include <iostream>
 #include <set>
 
-#include "runtime/PluginLoader.h"
+#include "scc/runtime/PluginLoader.h"
 
 namespace scc::cli {
 namespace fs = std::filesystem;

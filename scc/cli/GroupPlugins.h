@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/StateRegistry.h"
 #include "scc/model/Group.h"
+#include "scc/runtime/StateRegistry.h"
 
 namespace scc::cli {
 

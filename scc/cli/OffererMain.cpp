@@ -15,18 +15,18 @@
 #include <thread>
 #include <vector>
 
-#include "runtime/ProgramBuilder.h"
-#include "runtime/SharedClock.h"
-#include "runtime/StateLibrary.h"
-#include "runtime/VisitRunner.h"
-#include "runtime/ice/IceComponents.h"
-#include "runtime/ice/IceConditions.h"
-#include "runtime/ice/IceRemoteStates.h"
-#include "runtime/ice/IceSetup.h"
-#include "runtime/ice/OffererServant.h"
 #include "scc/cli/GroupPlugins.h"
 #include "scc/cli/Session.h"
 #include "scc/resolve/Resolver.h"
+#include "scc/runtime/ProgramBuilder.h"
+#include "scc/runtime/SharedClock.h"
+#include "scc/runtime/StateLibrary.h"
+#include "scc/runtime/VisitRunner.h"
+#include "scc/runtime/ice/IceComponents.h"
+#include "scc/runtime/ice/IceConditions.h"
+#include "scc/runtime/ice/IceRemoteStates.h"
+#include "scc/runtime/ice/IceSetup.h"
+#include "scc/runtime/ice/OffererServant.h"
 
 namespace {
 

@@ -6,10 +6,10 @@
 #include <set>
 #include <typeindex>
 
-#include "runtime/SharedClock.h"
-#include "runtime/StatechartClock.h"
 #include "scc/cli/SimRecord.h"
 #include "scc/cli/SimScenario.h"
+#include "scc/runtime/SharedClock.h"
+#include "scc/runtime/StatechartClock.h"
 #include "scc/support/Text.h"
 #include "sim_ode/units/SimSession.h"
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "runtime/Statechart.h"
 #include "scc/cli/Commands.h"
+#include "scc/runtime/Statechart.h"
 
 namespace scc::cli {
 

@@ -10,15 +10,15 @@
 #include <map>
 #include <optional>
 
-#include "runtime/components/ForceTorqueObserver.h"
-#include "runtime/components/HandUnit.h"
-#include "runtime/components/KinematicUnit.h"
-#include "runtime/components/KinematicUnitObserver.h"
-#include "runtime/components/ObjectMemoryObserver.h"
-#include "runtime/components/PlatformUnit.h"
-#include "runtime/components/RobotStateComponent.h"
-#include "runtime/components/Simulator.h"
-#include "runtime/components/TCPControlUnit.h"
+#include "scc/runtime/components/ForceTorqueObserver.h"
+#include "scc/runtime/components/HandUnit.h"
+#include "scc/runtime/components/KinematicUnit.h"
+#include "scc/runtime/components/KinematicUnitObserver.h"
+#include "scc/runtime/components/ObjectMemoryObserver.h"
+#include "scc/runtime/components/PlatformUnit.h"
+#include "scc/runtime/components/RobotStateComponent.h"
+#include "scc/runtime/components/Simulator.h"
+#include "scc/runtime/components/TCPControlUnit.h"
 #include "scc/support/Text.h"
 
 namespace scc::cli {

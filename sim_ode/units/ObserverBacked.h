@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/observers/ObserverBase.h"
+#include "scc/runtime/observers/ObserverBase.h"
 
 namespace scc::sim {
 

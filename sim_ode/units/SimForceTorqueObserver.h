@@ -7,7 +7,7 @@
 // literals such as `forces."FT R" magnitudeLarger(5)` are evaluated.
 #include <memory>
 
-#include "runtime/components/ForceTorqueObserver.h"
+#include "scc/runtime/components/ForceTorqueObserver.h"
 #include "sim_ode/World.h"
 #include "sim_ode/units/ObserverBacked.h"
 

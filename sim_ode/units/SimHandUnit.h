@@ -1,7 +1,7 @@
 #pragma once
 // HandUnit over a simulated World: the side file's hands and shapes; a closed hand holds the
 // object between its fingers (the world's attachment rule, see World.h).
-#include "runtime/components/HandUnit.h"
+#include "scc/runtime/components/HandUnit.h"
 #include "sim_ode/World.h"
 
 namespace scc::sim {

@@ -6,7 +6,7 @@
 #include <mutex>
 #include <set>
 
-#include "runtime/components/KinematicUnit.h"
+#include "scc/runtime/components/KinematicUnit.h"
 #include "sim_ode/World.h"
 
 namespace scc::sim {

@@ -5,7 +5,7 @@
 // evaluated (only truth changes reach the condition handler).
 #include <memory>
 
-#include "runtime/components/KinematicUnitObserver.h"
+#include "scc/runtime/components/KinematicUnitObserver.h"
 #include "sim_ode/World.h"
 #include "sim_ode/units/ObserverBacked.h"
 

@@ -5,7 +5,7 @@
 #include <map>
 #include <memory>
 
-#include "runtime/components/ObjectMemoryObserver.h"
+#include "scc/runtime/components/ObjectMemoryObserver.h"
 #include "sim_ode/World.h"
 #include "sim_ode/units/ObserverBacked.h"
 

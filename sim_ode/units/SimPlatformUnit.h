@@ -1,7 +1,7 @@
 #pragma once
 // PlatformUnit over a simulated World's holonomic platform. moveTo's accuracies are checked by
 // the caller (the world's controller stops within 1 mm and 1 mrad, see World.h).
-#include "runtime/components/PlatformUnit.h"
+#include "scc/runtime/components/PlatformUnit.h"
 #include "sim_ode/World.h"
 
 namespace scc::sim {

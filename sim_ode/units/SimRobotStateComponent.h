@@ -2,7 +2,7 @@
 // RobotStateComponent of a simulated robot: forward kinematics (RobotModel, Eigen) on the joint
 // angles and base pose of the world's latest snapshot, so a frame's pose is the model's answer
 // for the measured state (not ODE's body poses, which carry a little constraint error).
-#include "runtime/components/RobotStateComponent.h"
+#include "scc/runtime/components/RobotStateComponent.h"
 #include "sim_ode/World.h"
 
 namespace scc::sim {

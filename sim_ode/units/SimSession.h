@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
-#include "runtime/StatechartContext.h"
-#include "runtime/observers/ConditionHandler.h"
+#include "scc/runtime/StatechartContext.h"
+#include "scc/runtime/observers/ConditionHandler.h"
 #include "sim_ode/Simulation.h"
 #include "sim_ode/World.h"
 #include "sim_ode/units/PushScript.h"

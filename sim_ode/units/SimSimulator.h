@@ -1,6 +1,6 @@
 #pragma once
 // The Simulator component (ArmarX's simulatorInterface) over a World: add and move objects.
-#include "runtime/components/Simulator.h"
+#include "scc/runtime/components/Simulator.h"
 #include "sim_ode/World.h"
 
 namespace scc::sim {

@@ -206,8 +206,10 @@ bool SimTCPControlUnit::update(const Chain& c, Command& command, std::vector<flo
         if (std::abs(jointAngleOf(s, c.joints[i]) - command.reference[i]) > kSettled) return true;
       return false;
     }
-    twist << clampNorm(options_.positionGain * dp, options_.maxLinearVelocity),
-        clampNorm(options_.orientationGain * dr, options_.maxAngularVelocity);
+    // Two block assignments, not a comma initializer: GCC 12 at -O3 reports the latter falsely
+    // as -Warray-bounds inside Eigen.
+    twist.head<3>() = clampNorm(options_.positionGain * dp, options_.maxLinearVelocity);
+    twist.tail<3>() = clampNorm(options_.orientationGain * dr, options_.maxAngularVelocity);
   }
   const Eigen::VectorXf dq = solve(c, q, base, twist, orientation);
   const float dt = float(options_.period * world_.stepSize());

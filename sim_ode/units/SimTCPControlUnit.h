@@ -21,8 +21,8 @@
 #include <memory>
 #include <mutex>
 
-#include "runtime/components/KinematicUnit.h"
-#include "runtime/components/TCPControlUnit.h"
+#include "scc/runtime/components/KinematicUnit.h"
+#include "scc/runtime/components/TCPControlUnit.h"
 #include "sim_ode/World.h"
 
 namespace scc::sim {

@@ -2,6 +2,13 @@
 # output (golden). See run-cli-test.sh for the format.
 file(GLOB_RECURSE cli_tests CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*.test)
 foreach(t IN LISTS cli_tests)
+  if(NOT SCC_HAVE_SAMPLES)
+    file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${t} uses_samples REGEX "%samples" LIMIT_COUNT 1)
+    if(uses_samples)
+      scc_leave_out_sample_tests(1)
+      continue()
+    endif()
+  endif()
   string(REGEX REPLACE "\\.test$" "" name "${t}")
   string(REPLACE "/" "." name "${name}")
   add_test(NAME cli.${name}

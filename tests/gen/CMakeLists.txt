@@ -3,15 +3,20 @@
 get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(gen_flags "-std=c++20 -fPIC -I${PROJECT_SOURCE_DIR} -I${eigen_include}")
 
-file(GLOB_RECURSE sample_groups ${SCC_SAMPLES_DIR}/*.scgxml)
 file(GLOB_RECURSE example_groups ${PROJECT_SOURCE_DIR}/examples/*.scgxml ${PROJECT_SOURCE_DIR}/packages/*.scgxml)
-add_test(NAME gen.samples-compile
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compile-generated.sh $<TARGET_FILE:scc> ${CMAKE_CXX_COMPILER}
-                 "${gen_flags}" ${SCC_SAMPLES_DIR} ${sample_groups})
+if(SCC_HAVE_SAMPLES)
+  file(GLOB_RECURSE sample_groups ${SCC_SAMPLES_DIR}/*.scgxml)
+  add_test(NAME gen.samples-compile
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compile-generated.sh $<TARGET_FILE:scc> ${CMAKE_CXX_COMPILER}
+                   "${gen_flags}" ${SCC_SAMPLES_DIR} ${sample_groups})
+  set_tests_properties(gen.samples-compile PROPERTIES LABELS gen TIMEOUT 900)
+else()
+  scc_leave_out_sample_tests(1)
+endif()
 add_test(NAME gen.examples-compile
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compile-generated.sh $<TARGET_FILE:scc> ${CMAKE_CXX_COMPILER}
                  "${gen_flags}" ${PROJECT_SOURCE_DIR}/examples ${example_groups})
-set_tests_properties(gen.samples-compile gen.examples-compile PROPERTIES LABELS gen TIMEOUT 900)
+set_tests_properties(gen.examples-compile PROPERTIES LABELS gen TIMEOUT 900)
 
 set(statistics ${PROJECT_SOURCE_DIR}/examples/Statistics/source/Statistics/statecharts/StatisticsGroup)
 foreach(case IN ITEMS read_missing_parameter:getnoSuchParameter

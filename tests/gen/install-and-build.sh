@@ -10,8 +10,16 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 cp -r "$project" "$work/project"
+# The project sets no C++ standard and no include path: the installed targets must carry them.
 cmake -S "$work/project" -B "$work/project-build" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
-  -DCMAKE_BUILD_TYPE=Release >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
+  -DCMAKE_BUILD_TYPE=Release -DCHECK_INSTALLED_HEADERS=ON >"$work/configure.log" 2>&1 ||
+  { cat "$work/configure.log"; exit 1; }
+# Only the user's API is installed: no Clang, CLI or Slice headers.
+for forbidden in tooling cli clone check gen ice; do
+  if find "$work/prefix/include" -path "*/$forbidden/*" | grep -q .; then
+    echo "FAIL: headers of scc/$forbidden are installed:"; find "$work/prefix/include" -path "*/$forbidden/*"; exit 1
+  fi
+done
 cmake --build "$work/project-build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
 group="$work/project/Greeter/source/Greeter/statecharts/GreeterGroup/GreeterGroup.scgxml"
 out=$("$work/prefix/bin/scc" run --plugin-path "$work/project-build" "$group" Welcome -i 'name="robot"')

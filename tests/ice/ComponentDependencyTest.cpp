@@ -17,8 +17,8 @@
 
 #include "OfferersFixture.h"
 #include "SccRunProcess.h"
-#include "runtime/components/KinematicUnit.h"
-#include "runtime/ice/IceComponents.h"
+#include "scc/runtime/components/KinematicUnit.h"
+#include "scc/runtime/ice/IceComponents.h"
 
 namespace scc {
 namespace {

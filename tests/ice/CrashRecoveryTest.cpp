@@ -7,7 +7,7 @@
 
 #include "../runtime/RuntimeHarness.h"
 #include "OfferersFixture.h"
-#include "runtime/Trace.h"
+#include "scc/runtime/Trace.h"
 
 namespace scc {
 namespace {

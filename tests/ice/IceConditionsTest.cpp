@@ -7,9 +7,9 @@
 #include <chrono>
 #include <thread>
 
-#include "runtime/ice/IceConditions.h"
-#include "runtime/ice/IceSetup.h"
-#include "runtime/observers/ConditionHandler.h"
+#include "scc/runtime/ice/IceConditions.h"
+#include "scc/runtime/ice/IceSetup.h"
+#include "scc/runtime/observers/ConditionHandler.h"
 
 namespace scc {
 namespace {

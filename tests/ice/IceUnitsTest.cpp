@@ -10,9 +10,9 @@
 #include <algorithm>
 
 #include "OfferersFixture.h"
-#include "runtime/ice/ComponentServer.h"
-#include "runtime/ice/IceComponents.h"
-#include "runtime/ice/LocalLocator.h"
+#include "scc/runtime/ice/ComponentServer.h"
+#include "scc/runtime/ice/IceComponents.h"
+#include "scc/runtime/ice/LocalLocator.h"
 #include "sim_ode/units/SimSession.h"
 
 namespace scc {

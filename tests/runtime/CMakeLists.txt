@@ -13,7 +13,7 @@ add_dependencies(scc_runtime_tests SccUtilityPlugin)
 gtest_discover_tests(scc_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runtime TIMEOUT 120)
 
 get_target_property(runtime_sources scc_runtime SOURCES)
-list(TRANSFORM runtime_sources PREPEND ${PROJECT_SOURCE_DIR}/runtime/)
+list(TRANSFORM runtime_sources PREPEND ${PROJECT_SOURCE_DIR}/scc/runtime/)
 foreach(san IN ITEMS thread address)
   if(san STREQUAL "thread")
     set(label tsan)

@@ -7,8 +7,8 @@
 #include <thread>
 
 #include "RuntimeHarness.h"
-#include "runtime/Trace.h"
-#include "runtime/UserState.h"
+#include "scc/runtime/Trace.h"
+#include "scc/runtime/UserState.h"
 
 namespace scc {
 namespace {

@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "RuntimeHarness.h"
-#include "runtime/observers/ConditionHandler.h"
+#include "scc/runtime/observers/ConditionHandler.h"
 
 namespace scc {
 namespace {

@@ -1,7 +1,7 @@
 // The shipped examples run to the end state their README promises (with the plugins scc
 // ships; example user code is tested through scc run in tests/cli/run).
 #include "RuntimeHarness.h"
-#include "runtime/PluginLoader.h"
+#include "scc/runtime/PluginLoader.h"
 
 namespace scc {
 namespace {

@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "RuntimeHarness.h"
-#include "runtime/UserState.h"
+#include "scc/runtime/UserState.h"
 
 namespace scc {
 namespace {

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "runtime/LevelMutex.h"
+#include "scc/runtime/LevelMutex.h"
 
 namespace scc {
 namespace {

@@ -1,7 +1,7 @@
 // Parameter mappings of all five sourceTypes, and their order: the ToParents lists are applied
 // after leaving the source and before entering the target.
 #include "RuntimeHarness.h"
-#include "runtime/UserState.h"
+#include "scc/runtime/UserState.h"
 
 namespace scc {
 namespace {

@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "RuntimeHarness.h"
-#include "runtime/RemoteStates.h"
+#include "scc/runtime/RemoteStates.h"
 
 namespace scc {
 namespace {

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "runtime/ProgramBuilder.h"
-#include "runtime/Statechart.h"
-#include "runtime/StateRegistry.h"
 #include "scc/check/Validator.h"
 #include "scc/resolve/Workspace.h"
+#include "scc/runtime/ProgramBuilder.h"
+#include "scc/runtime/StateRegistry.h"
+#include "scc/runtime/Statechart.h"
 #include "scc/support/DiagnosticPrinter.h"
 #include "scc/support/Paths.h"
 

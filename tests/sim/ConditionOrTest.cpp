@@ -9,9 +9,9 @@
 #include <thread>
 
 #include "SimTestSupport.h"
-#include "runtime/Condition.h"
-#include "runtime/observers/ConditionHandler.h"
 #include "scc/model/ConditionExpression.h"
+#include "scc/runtime/Condition.h"
+#include "scc/runtime/observers/ConditionHandler.h"
 #include "sim_ode/units/SimSession.h"
 
 namespace scc::sim {

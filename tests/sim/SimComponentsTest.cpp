@@ -6,8 +6,8 @@
 #include <thread>
 
 #include "SimTestSupport.h"
-#include "runtime/observers/ConditionHandler.h"
 #include "scc/model/ConditionExpression.h"
+#include "scc/runtime/observers/ConditionHandler.h"
 #include "sim_ode/units/SimSession.h"
 
 namespace scc::sim {

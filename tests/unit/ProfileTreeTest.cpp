@@ -123,6 +123,7 @@ TEST(ProfileTree, PointersStayValidWhenTheTreeGrowsAndMoves) {
 // ---------------------------------------------------------------------------------------------
 // The samples' profiles files, read through scc/io.
 
+#ifdef SCC_SAMPLES_DIR
 TEST(ProfileTree, BothSampleProfileFilesMergeIntoOneTree) {
   test::Harness h;
   ProfileTree tree;
@@ -144,6 +145,7 @@ TEST(ProfileTree, BothSampleProfileFilesMergeIntoOneTree) {
   EXPECT_EQ(sim->loc.line, 5U);
   EXPECT_EQ(sim->loc.column, 17U);  // the sample indents with spaces
 }
+#endif
 
 TEST(ProfileTree, AConflictBetweenFilesIsReportedWithBothPlaces) {
   test::Harness h;

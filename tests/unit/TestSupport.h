@@ -32,7 +32,8 @@ struct Harness {
   }
 };
 
-// Every state and group file of the real ArmarX samples.
+#ifdef SCC_SAMPLES_DIR
+// Every state and group file of the real ArmarX samples (defined only where they are).
 inline std::vector<std::filesystem::path> sampleStatechartFiles() {
   std::vector<std::filesystem::path> out;
   for (const auto& e : std::filesystem::recursive_directory_iterator(SCC_SAMPLES_DIR)) {
@@ -44,5 +45,6 @@ inline std::vector<std::filesystem::path> sampleStatechartFiles() {
   std::sort(out.begin(), out.end());
   return out;
 }
+#endif
 
 }  // namespace scc::test

@@ -154,7 +154,10 @@ TEST(WorkspaceLoad, ManyThreadsGiveExactlyWhatOneThreadGives) {
 TEST(WorkspaceLoad, TheTestCorporaAndSamplesLoadTheSameOnAnyNumberOfThreads) {
   fs::path data = SCC_TEST_DATA_DIR;
   std::vector<fs::path> roots = {data / ".." / ".." / "cli" / "rules" / "data",
-                                 data / ".." / ".." / "cli" / "badinput" / "data", SCC_SAMPLES_DIR};
+                                 data / ".." / ".." / "cli" / "badinput" / "data"};
+#ifdef SCC_SAMPLES_DIR
+  roots.emplace_back(SCC_SAMPLES_DIR);
+#endif
   Outcome one = loadAndValidate(roots, 1);
   EXPECT_GT(one.validated.size(), 50U);
   for (int round = 0; round < 8; ++round) {

@@ -8,14 +8,14 @@
 #include <string>
 #include <thread>
 
-#include "runtime/Condition.h"
-#include "runtime/Plugin.h"
-#include "runtime/StatechartClock.h"
-#include "runtime/StatechartContext.h"
-#include "runtime/UserState.h"
-#include "runtime/components/HandUnit.h"
-#include "runtime/components/KinematicUnit.h"
-#include "runtime/components/KinematicUnitObserver.h"
+#include "scc/runtime/Condition.h"
+#include "scc/runtime/Plugin.h"
+#include "scc/runtime/StatechartClock.h"
+#include "scc/runtime/StatechartContext.h"
+#include "scc/runtime/UserState.h"
+#include "scc/runtime/components/HandUnit.h"
+#include "scc/runtime/components/KinematicUnit.h"
+#include "scc/runtime/components/KinematicUnitObserver.h"
 
 namespace IceRemoteGroup {
 

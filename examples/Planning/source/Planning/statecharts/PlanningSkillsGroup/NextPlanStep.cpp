@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/Plugin.h"
-#include "runtime/UserState.h"
+#include "scc/runtime/Plugin.h"
+#include "scc/runtime/UserState.h"
 
 namespace PlanningSkillsGroup {
 

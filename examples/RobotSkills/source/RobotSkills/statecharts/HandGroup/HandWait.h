@@ -5,7 +5,7 @@
 #include <functional>
 #include <thread>
 
-#include "runtime/StatechartClock.h"
+#include "scc/runtime/StatechartClock.h"
 
 namespace HandGroup {
 

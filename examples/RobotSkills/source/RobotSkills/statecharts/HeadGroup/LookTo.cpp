@@ -6,7 +6,7 @@
 #include <sstream>
 #include <thread>
 
-#include "runtime/StatechartClock.h"
+#include "scc/runtime/StatechartClock.h"
 
 namespace HeadGroup {
 

@@ -8,8 +8,8 @@
 #include <set>
 #include <string>
 
-#include "runtime/components/KinematicUnit.h"
-#include "runtime/components/KinematicUnitObserver.h"
+#include "scc/runtime/components/KinematicUnit.h"
+#include "scc/runtime/components/KinematicUnitObserver.h"
 
 namespace MotionControlGroup {
 

@@ -1,6 +1,6 @@
 #include "MovePlatform.h"
 
-#include "runtime/StatechartClock.h"
+#include "scc/runtime/StatechartClock.h"
 
 #include <chrono>
 #include <cmath>

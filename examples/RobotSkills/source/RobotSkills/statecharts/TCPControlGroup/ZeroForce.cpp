@@ -5,7 +5,7 @@
 #include <sstream>
 #include <thread>
 
-#include "runtime/StatechartClock.h"
+#include "scc/runtime/StatechartClock.h"
 
 namespace TCPControlGroup {
 

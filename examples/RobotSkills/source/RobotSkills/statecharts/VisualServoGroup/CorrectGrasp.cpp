@@ -4,7 +4,7 @@
 #include <sstream>
 #include <thread>
 
-#include "runtime/StatechartClock.h"
+#include "scc/runtime/StatechartClock.h"
 
 namespace VisualServoGroup {
 

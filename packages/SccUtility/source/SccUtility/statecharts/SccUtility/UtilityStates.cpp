@@ -6,8 +6,8 @@
 #include <thread>
 #include <unistd.h>
 
-#include "runtime/Plugin.h"
-#include "runtime/UserState.h"
+#include "scc/runtime/Plugin.h"
+#include "scc/runtime/UserState.h"
 
 namespace SccUtility {
 

@@ -1,0 +1,23 @@
+#pragma once
+// The typed parameter access that generated code calls. These templates are only declared
+// here and instantiated once, in the runtime library, for every parameter type of FORMAT.md
+// (GeneratedAccess.cpp): a generated accessor compiles to a call, so a generated header adds
+// little to the compile time of user code.
+#include <cstdint>
+
+#include "scc/runtime/UserState.h"
+
+namespace scc::runtime::generated {
+
+template <typename T>
+T input(const UserState& state, std::uint32_t slot);
+template <typename T>
+T local(const UserState& state, std::uint32_t slot);
+template <typename T>
+T output(const UserState& state, std::uint32_t slot);
+template <typename T>
+void setLocal(UserState& state, std::uint32_t slot, const T& value);
+template <typename T>
+void setOutput(UserState& state, std::uint32_t slot, const T& value);
+
+}  // namespace scc::runtime::generated

@@ -1,0 +1,35 @@
+#pragma once
+// Where states of other groups run when they are not in this process (DESIGN.md: groups are
+// units of distribution). The executor enters a RemoteState whose group is remote through this
+// interface instead of running it locally: the caller cannot tell the difference except in
+// speed, and in Failure when the other process dies. runtime/ice implements it over ZeroC Ice.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scc/model/Value.h"
+
+namespace scc::runtime {
+
+class RemoteStates {
+ public:
+  using Parameters = std::vector<std::pair<std::string, model::Value>>;
+  // Called exactly once per visit, from any thread: with the event the remote state ended with
+  // and its outputs, or with "Failure" and a reason (also when its process died).
+  using Done =
+      std::function<void(const std::string& event, Parameters outputs, const std::string& reason)>;
+
+  virtual ~RemoteStates() = default;
+  // True if the states of `group` run in another process.
+  [[nodiscard]] virtual bool isRemote(const std::string& group) const = 0;
+  // Starts a visit of group/state with these inputs; returns a handle for breakVisit.
+  virtual std::uint64_t enter(const std::string& group, const std::string& state,
+                              const Parameters& inputs, Done done) = 0;
+  // The parent was left while the visit ran: break it there (its onBreak runs remotely). `done`
+  // is not called after this.
+  virtual void breakVisit(std::uint64_t handle) = 0;
+};
+
+}  // namespace scc::runtime

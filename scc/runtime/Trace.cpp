@@ -1,0 +1,117 @@
+#include "scc/runtime/Trace.h"
+
+#include <nlohmann/json.hpp>
+
+#include "scc/io/ValueCodec.h"
+#include "scc/runtime/Instance.h"
+#include "scc/runtime/Program.h"
+
+namespace scc::runtime {
+namespace {
+
+nlohmann::json parameters(const ParamTable& table, const ParamValues& values) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    if (values.values[k].isSet())
+      j[table.params[k].name] = nlohmann::json::parse(io::encodePlainValue(values.values[k]));
+  }
+  return j;
+}
+
+}  // namespace
+
+Trace::Trace(const std::string& path, const Program& program) : program_(program) {
+  file_ = std::fopen(path.c_str(), "w");
+}
+
+Trace::~Trace() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+double Trace::now() const {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+      .count();
+}
+
+void Trace::write(const std::string& line) {
+  if (file_ == nullptr) return;
+  std::lock_guard lock(mutex_);
+  std::fwrite(line.data(), 1, line.size(), file_);
+  std::fputc('\n', file_);
+  std::fflush(file_);
+}
+
+void Trace::eventSent(const Event& e) {
+  nlohmann::json j{{"t", now()},
+                   {"kind", "event.sent"},
+                   {"event", program_.eventName(e.id)},
+                   {"from", e.source->path},
+                   {"visit", e.generation}};
+  if (!e.reason().empty()) j["reason"] = e.reason();
+  if (!e.params().empty()) {
+    nlohmann::json p = nlohmann::json::object();
+    for (const auto& [name, value] : e.params())
+      p[name] = nlohmann::json::parse(io::encodePlainValue(value));
+    j["params"] = p;
+  }
+  write(j.dump());
+}
+
+void Trace::eventProcessed(const Event& e, std::string_view parentPath) {
+  write(nlohmann::json{{"t", now()},
+                       {"kind", "event.processed"},
+                       {"event", program_.eventName(e.id)},
+                       {"from", e.source->path},
+                       {"visit", e.generation},
+                       {"level", parentPath}}
+            .dump());
+}
+
+void Trace::eventDropped(const Event& e, std::string_view why) {
+  write(nlohmann::json{
+      {"t", now()},
+      {"kind", "event.dropped"},
+      {"event", program_.eventName(e.id)},
+      {"from", e.source->path},
+      {"visit", e.generation},
+      {"why",
+       why}}.dump());
+}
+
+void Trace::stateEntered(const Instance& i) {
+  write(nlohmann::json{{"t", now()},
+                       {"kind", "state.entered"},
+                       {"state", i.path},
+                       {"visit", i.generation.load()},
+                       {"inputs", parameters(i.spec.inputs, i.inputs)}}
+            .dump());
+}
+
+void Trace::stateLeft(const Instance& i, bool broken, double durationMs) {
+  write(nlohmann::json{{"t", now()},
+                       {"kind", "state.left"},
+                       {"state", i.path},
+                       {"visit", i.generation.load()},
+                       {"how", broken ? "break" : "exit"},
+                       {"durationMs", durationMs},
+                       {"locals", parameters(i.spec.locals, i.locals)},
+                       {"outputs", parameters(i.spec.outputs, i.outputs)}}
+            .dump());
+}
+
+void Trace::transition(const Instance& parent, std::string_view from, std::string_view to,
+                       const Event& e) {
+  write(nlohmann::json{{"t", now()},
+                       {"kind", "transition"},
+                       {"state", parent.path},
+                       {"from", from},
+                       {"to", to},
+                       {"event", program_.eventName(e.id)}}
+            .dump());
+}
+
+void Trace::note(std::string_view kind, std::string_view path, std::string_view message) {
+  write(nlohmann::json{{"t", now()}, {"kind", kind}, {"state", path}, {"message", message}}.dump());
+}
+
+}  // namespace scc::runtime

@@ -1,0 +1,49 @@
+#include "scc/runtime/ice/IceSetup.h"
+
+namespace scc::wire {
+
+namespace {
+Ice::InitializationData defaults(const std::string& locator) {
+  Ice::InitializationData init;
+  init.properties = Ice::createProperties();
+  init.properties->setProperty("Ice.ACM.Close", "0");
+  init.properties->setProperty("Ice.ACM.Heartbeat", "3");
+  init.properties->setProperty("Ice.Default.Host", "127.0.0.1");
+  init.properties->setProperty("Ice.Override.ConnectTimeout", "2000");
+  // Entries of a restarted offerer must find its new endpoints, not a cached old one.
+  init.properties->setProperty("Ice.Default.LocatorCacheTimeout", "0");
+  init.properties->setProperty("Ice.ThreadPool.Client.SizeMax", "8");
+  init.properties->setProperty("Ice.ThreadPool.Server.SizeMax", "16");
+  init.properties->setProperty("Ice.Warn.Connections", "0");
+  if (!locator.empty()) init.properties->setProperty("Ice.Default.Locator", locator);
+  return init;
+}
+}  // namespace
+
+std::shared_ptr<Ice::Communicator> makeCommunicator(int& argc, char** argv,
+                                                    const std::string& locator) {
+  Ice::InitializationData init = defaults(locator);
+  init.properties = Ice::createProperties(argc, argv, init.properties);
+  return Ice::initialize(argc, argv, init);
+}
+
+std::shared_ptr<Ice::Communicator> makeCommunicator(const std::string& locator) {
+  return Ice::initialize(defaults(locator));
+}
+
+std::shared_ptr<Ice::Communicator> makeCommunicator(const std::string& configFile,
+                                                    const std::string& locator) {
+  Ice::InitializationData init = defaults({});
+  if (!configFile.empty()) init.properties->load(configFile);
+  if (!locator.empty()) init.properties->setProperty("Ice.Default.Locator", locator);
+  return Ice::initialize(init);
+}
+
+std::string offererName(const std::string& group) {
+  return group + "RemoteStateOfferer";
+}
+std::string offererProxy(const std::string& group) {
+  return offererName(group) + "@" + offererName(group);
+}
+
+}  // namespace scc::wire

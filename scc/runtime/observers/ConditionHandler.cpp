@@ -1,0 +1,195 @@
+#include "scc/runtime/observers/ConditionHandler.h"
+
+#include "scc/support/Text.h"
+
+namespace scc::runtime {
+
+ConditionHandler::ConditionHandler() : dispatcher_([this] { dispatcherLoop(); }) {}
+
+ConditionHandler::~ConditionHandler() {
+  {
+    std::lock_guard lock(queueMutex_);
+    stopping_ = true;
+  }
+  queueChanged_.notify_all();
+  dispatcher_.join();
+  std::lock_guard lock(mutex_);
+  for (auto& [id, c] : installed_) {
+    for (auto& [observer, handle] : c.literals)
+      observer->remove(handle);
+  }
+}
+
+double ConditionHandler::now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void ConditionHandler::addObserver(std::shared_ptr<ObserverBase> observer) {
+  std::lock_guard lock(mutex_);
+  observers_[observer->observerName()] = std::move(observer);
+}
+
+ObserverBase* ConditionHandler::observer(const std::string& name) const {
+  std::lock_guard lock(mutex_);
+  auto it = observers_.find(name);
+  return it == observers_.end() ? nullptr : it->second.get();
+}
+
+std::optional<Value> ConditionHandler::read(std::string_view datafield) const {
+  auto name = model::parseDatafieldName(datafield);
+  if (!name) return std::nullopt;
+  ObserverBase* o = observer(name->observer);
+  if (o == nullptr) return std::nullopt;
+  return o->getDatafield(name->channel, name->datafield);
+}
+
+std::uint64_t ConditionHandler::install(const ConditionSpec& spec, const ConditionOwner& owner,
+                                        std::function<void()> fire, std::string& error) {
+  std::uint64_t id = 0;
+  {
+    std::lock_guard lock(mutex_);
+    id = nextId_++;
+    Installed c;
+    c.term = spec.term;
+    c.truths.assign(spec.term.literals.size(), false);
+    c.fire = std::move(fire);
+    c.record = history_.size();
+    history_.push_back({id, owner.statePath, spec.expression, now()});
+    installed_.emplace(id, std::move(c));
+  }
+  for (std::size_t k = 0; k < spec.term.literals.size(); ++k) {
+    const model::Literal& lit = spec.term.literals[k];
+    ObserverBase* o = observer(lit.field.observer);
+    if (o == nullptr) {
+      std::vector<std::string> names;
+      {
+        std::lock_guard lock(mutex_);
+        for (const auto& [n, ob] : observers_)
+          names.push_back(n);
+      }
+      error = "no observer '" + lit.field.observer + "' runs" +
+              didYouMean(lit.field.observer, names) +
+              (names.empty() ? "" : "; running: " + join(names, ", "));
+      remove(id);
+      return 0;
+    }
+    auto field = o->find(lit.field.channel, lit.field.datafield);
+    if (!field) {
+      error = "observer '" + lit.field.observer + "' has no datafield '" + lit.field.channel + "." +
+              lit.field.datafield + "'";
+      auto names = o->datafields(lit.field.channel);
+      if (!names.empty()) error += didYouMean(lit.field.datafield, names);
+      remove(id);
+      return 0;
+    }
+    InstalledLiteral installed;
+    installed.field = *field;
+    installed.check = lit.check;
+    for (const model::LiteralArgument& a : lit.args) {
+      switch (a.kind) {
+        case model::LiteralArgument::Kind::Number:
+          installed.args.emplace_back(a.number);
+          break;
+        case model::LiteralArgument::Kind::String:
+          installed.args.emplace_back(a.text);
+          break;
+        case model::LiteralArgument::Kind::Bool:
+          installed.args.emplace_back(a.boolean);
+          break;
+        case model::LiteralArgument::Kind::Parameter: {
+          std::optional<Value> v = owner.parameter ? owner.parameter(a.text) : std::nullopt;
+          if (!v) {
+            error =
+                "condition argument '$" + a.text + "' is no input or local parameter of the state";
+            remove(id);
+            return 0;
+          }
+          installed.args.push_back(std::move(*v));
+          break;
+        }
+      }
+    }
+    installed.changed = [this, id, k](bool truth) { literalChanged(id, k, truth); };
+    bool truth = false;
+    std::uint64_t handle = o->install(std::move(installed), truth);
+    std::lock_guard lock(mutex_);
+    auto it = installed_.find(id);
+    if (it == installed_.end()) {
+      o->remove(handle);
+      return 0;
+    }
+    it->second.literals.emplace_back(o, handle);
+    it->second.truths[k] = truth;
+  }
+  // A term that is already true when it is installed fires at once.
+  std::lock_guard lock(mutex_);
+  auto it = installed_.find(id);
+  if (it != installed_.end() && it->second.term.evaluate(it->second.truths)) {
+    it->second.value = true;
+    history_[it->second.record].firedAt = now();
+    dispatch(it->second.fire);
+  }
+  return id;
+}
+
+void ConditionHandler::literalChanged(std::uint64_t id, std::size_t literal, bool truth) {
+  messages_.fetch_add(1, std::memory_order_relaxed);
+  std::lock_guard lock(mutex_);
+  auto it = installed_.find(id);
+  if (it == installed_.end()) return;
+  Installed& c = it->second;
+  c.truths[literal] = truth;
+  bool value = c.term.evaluate(c.truths);
+  if (value && !c.value) {
+    history_[c.record].firedAt = now();
+    dispatch(c.fire);  // fires on becoming true, once per change
+  }
+  c.value = value;
+}
+
+void ConditionHandler::remove(std::uint64_t handle) {
+  std::vector<std::pair<ObserverBase*, std::uint64_t>> literals;
+  {
+    std::lock_guard lock(mutex_);
+    auto it = installed_.find(handle);
+    if (it == installed_.end()) return;
+    literals = std::move(it->second.literals);
+    history_[it->second.record].removedAt = now();
+    installed_.erase(it);
+  }
+  for (auto& [observer, h] : literals)
+    observer->remove(h);
+}
+
+std::vector<ConditionHandler::Record> ConditionHandler::history() const {
+  std::lock_guard lock(mutex_);
+  return history_;
+}
+
+std::size_t ConditionHandler::active() const {
+  std::lock_guard lock(mutex_);
+  return installed_.size();
+}
+
+void ConditionHandler::dispatch(std::function<void()> f) {
+  {
+    std::lock_guard lock(queueMutex_);
+    queue_.push_back(std::move(f));
+  }
+  queueChanged_.notify_one();
+}
+
+void ConditionHandler::dispatcherLoop() {
+  std::unique_lock lock(queueMutex_);
+  while (true) {
+    queueChanged_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // stopping
+    auto f = std::move(queue_.front());
+    queue_.pop_front();
+    lock.unlock();
+    f();
+    lock.lock();
+  }
+}
+
+}  // namespace scc::runtime

@@ -1,0 +1,83 @@
+#pragma once
+// The condition handler (paper 3.3.3.1, Box 1): installs a state's conditions on the observers,
+// keeps the truth of each literal from the change messages the observers send, and fires the
+// event when a term becomes true. Conditions are removed when their state is left; the handler
+// keeps the history of past conditions for introspection.
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "scc/runtime/Statechart.h"
+#include "scc/runtime/observers/ObserverBase.h"
+
+namespace scc::runtime {
+
+class ConditionHandler : public ConditionService, public DatafieldSource {
+ public:
+  ConditionHandler();
+  ~ConditionHandler() override;
+  ConditionHandler(const ConditionHandler&) = delete;
+  ConditionHandler& operator=(const ConditionHandler&) = delete;
+
+  void addObserver(std::shared_ptr<ObserverBase> observer);
+  [[nodiscard]] ObserverBase* observer(const std::string& name) const;
+
+  // ConditionService
+  std::uint64_t install(const ConditionSpec& spec, const ConditionOwner& owner,
+                        std::function<void()> fire, std::string& error) override;
+  void remove(std::uint64_t handle) override;
+  // DatafieldSource: "Observer.channel.datafield"
+  [[nodiscard]] std::optional<Value> read(std::string_view datafield) const override;
+
+  struct Record {
+    std::uint64_t id;
+    std::string state;
+    std::string expression;
+    double installedAt;  // seconds since the handler started
+    double firedAt = -1;
+    double removedAt = -1;
+  };
+  [[nodiscard]] std::vector<Record> history() const;
+  // Literal truth changes received from the observers (only changes travel).
+  [[nodiscard]] std::uint64_t messages() const { return messages_.load(); }
+  [[nodiscard]] std::size_t active() const;
+
+ private:
+  struct Installed {
+    model::ConditionTerm term;
+    std::vector<bool> truths;
+    bool value = false;
+    std::function<void()> fire;
+    std::vector<std::pair<ObserverBase*, std::uint64_t>> literals;
+    std::size_t record = 0;
+  };
+  void literalChanged(std::uint64_t id, std::size_t literal, bool truth);
+  void dispatch(std::function<void()> f);
+  void dispatcherLoop();
+  [[nodiscard]] double now() const;
+
+  mutable std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<ObserverBase>> observers_;
+  std::map<std::uint64_t, Installed> installed_;
+  std::vector<Record> history_;
+  std::uint64_t nextId_ = 1;
+  std::atomic<std::uint64_t> messages_{0};
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+
+  // Events are fired from this thread, never from the sensor thread that publishes.
+  std::mutex queueMutex_;
+  std::condition_variable queueChanged_;
+  std::deque<std::function<void()>> queue_;
+  bool stopping_ = false;
+  std::thread dispatcher_;
+};
+
+}  // namespace scc::runtime
