@@ -2,6 +2,10 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -9,6 +13,14 @@
 #include <set>
 #include <thread>
 
+#include "scc/check/Validator.h"
+#include "scc/cli/Commands.h"
+#include "scc/cli/DistributedRun.h"
+#include "scc/cli/GroupPlugins.h"
+#include "scc/cli/Session.h"
+#include "scc/cli/SimRun.h"
+#include "scc/io/ValueCodec.h"
+#include "scc/resolve/Resolver.h"
 #include "scc/runtime/PluginLoader.h"
 #include "scc/runtime/ProgramBuilder.h"
 #include "scc/runtime/StateLibrary.h"
@@ -18,14 +30,6 @@
 #include "scc/runtime/ice/IceComponents.h"
 #include "scc/runtime/ice/IceConditions.h"
 #include "scc/runtime/ice/LocalLocator.h"
-#include "scc/check/Validator.h"
-#include "scc/cli/Commands.h"
-#include "scc/cli/DistributedRun.h"
-#include "scc/cli/GroupPlugins.h"
-#include "scc/cli/Session.h"
-#include "scc/cli/SimRun.h"
-#include "scc/io/ValueCodec.h"
-#include "scc/resolve/Resolver.h"
 #include "scc/support/Text.h"
 
 namespace scc::cli {
@@ -142,6 +146,34 @@ std::vector<runtime::GroupRuntime> groupRuntimes(const resolve::Workspace& works
     out.push_back(std::move(r));
   }
   return out;
+}
+
+// `ms` from now, saturated: a timeout of a million years is none.
+std::chrono::steady_clock::time_point deadlineAfter(long ms) {
+  constexpr long kMaxMs = 1000L * 3600 * 24 * 365 * 1000;
+  return std::chrono::steady_clock::now() + std::chrono::milliseconds(std::min(ms, kMaxMs));
+}
+
+// The next of `signals`, or 0 once `deadline` has passed.
+int waitForSignal(const sigset_t& signals,
+                  std::optional<std::chrono::steady_clock::time_point> deadline) {
+  while (true) {
+    if (!deadline) {
+      int sig = 0;
+      if (sigwait(&signals, &sig) == 0) return sig;
+      continue;
+    }
+    auto left = *deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::steady_clock::duration::zero()) return 0;
+    auto secs = std::chrono::duration_cast<std::chrono::seconds>(left);
+    timespec ts{static_cast<time_t>(secs.count()),
+                static_cast<long>(
+                    std::chrono::duration_cast<std::chrono::nanoseconds>(left - secs).count())};
+    int sig = sigtimedwait(&signals, nullptr, &ts);
+    if (sig > 0) return sig;
+    if (errno == EAGAIN) return 0;
+    // EINTR: go on waiting for what is left
+  }
 }
 
 }  // namespace
@@ -291,16 +323,24 @@ int runRun(const RunOptions& options) {
   chart.setTrace(trace.get());
   chart.setStateLibrary(&library);
   if (distributed) chart.setRemoteStates(&distributed->remoteStates());
-  std::thread signalWatcher([&chart, signals] {
-    int sig = 0;
-    sigwait(&signals, &sig);
-    if (sig == SIGUSR1) return;  // our own wake-up at the end of the run
-    chart.stop(RunResult::Outcome::Stopped);
+  // The timeout runs on the same thread as the signals, from before the start: a chart that
+  // loops from onEnter may never return from start() on this thread.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  if (options.timeoutMs) deadline = deadlineAfter(*options.timeoutMs);
+  std::thread signalWatcher([&chart, signals, deadline] {
+    switch (waitForSignal(signals, deadline)) {
+      case SIGUSR1:
+        return;  // our own wake-up at the end of the run
+      case 0:
+        chart.stop(RunResult::Outcome::TimedOut);
+        return;
+      default:
+        chart.stop(RunResult::Outcome::Stopped);
+        return;
+    }
   });
   chart.start(inputs);
-  std::optional<std::chrono::milliseconds> timeout;
-  if (options.timeoutMs) timeout = std::chrono::milliseconds(*options.timeoutMs);
-  RunResult result = chart.wait(timeout);
+  RunResult result = chart.wait();
   pthread_kill(signalWatcher.native_handle(), SIGUSR1);
   signalWatcher.join();
   if (distributed) distributed->stop();  // no offerer outlives the run

@@ -19,6 +19,20 @@ struct PendingDrain {
 };
 
 struct DispatchState {
+  // Defers a drain of `level` to this thread's outermost call. A level already due moves to the
+  // top instead of being listed twice: a loop of events raised from onEnter never returns to
+  // depth 0, so one entry per event would grow without bound (issue 16).
+  void deferDrain(Statechart* chart, Level* level, Instance* parent) {
+    for (auto it = pending.begin(); it != pending.end(); ++it) {
+      if (it->level == level) {
+        if (it + 1 == pending.end()) return;
+        pending.erase(it);
+        break;
+      }
+    }
+    pending.push_back({chart, level, parent});
+  }
+
   int depth = 0;  // > 0 while this thread processes (or enters/breaks) a level
   std::vector<PendingDrain> pending;
   const Instance* runInstance = nullptr;  // set while this thread executes a run()

@@ -37,7 +37,7 @@ class LevelLock {
     level_.processMutex.unlock();
     // As in post(): the poster stores the count, then tries the lock (LevelMutex.h).
     if (level_.queued.load(std::memory_order_seq_cst) != 0)
-      ds.pending.push_back({&chart_, &level_, parent_});
+      ds.deferDrain(&chart_, &level_, parent_);
   }
   LevelLock(const LevelLock&) = delete;
   LevelLock& operator=(const LevelLock&) = delete;
@@ -152,6 +152,9 @@ void Statechart::stop(RunResult::Outcome why) {
   DispatchState& ds = dispatchState();
   InsideChart inside(ds, this);  // for ~Statechart: it may drain below
   bool over = false;
+  // A thread that processes a queue lets go of its level at the next event while a stop waits
+  // for the locks: a state that re-enters itself from onEnter would otherwise hold them for ever.
+  stopping_.fetch_add(1, std::memory_order_seq_cst);
   {
     LevelLock lock(*this, top_, nullptr);
     {
@@ -171,6 +174,7 @@ void Statechart::stop(RunResult::Outcome why) {
       result_ = std::move(r);
     }
   }
+  stopping_.fetch_sub(1, std::memory_order_seq_cst);
   if (!over) {
     resultChanged_.notify_all();
     timers_.clear();
@@ -206,7 +210,7 @@ void Statechart::post(Event&& e) {
     level.queue.push(std::move(e));
     level.queued.store(static_cast<std::uint32_t>(level.queue.size()), std::memory_order_seq_cst);
   }
-  ds.pending.push_back({this, &level, parent});
+  ds.deferDrain(this, &level, parent);
   if (ds.depth == 0) drainPending();
 }
 
@@ -230,6 +234,7 @@ inline __attribute__((always_inline)) void Statechart::dispatch(Level& level, In
 
 void Statechart::processQueue(Level& level, Instance* parent) {
   while (level.queued.load(std::memory_order_seq_cst) != 0) {
+    if (stopping_.load(std::memory_order_relaxed) != 0) return;  // the stop drains what is left
     Event e;
     {
       std::lock_guard lock(level.queueMutex);
@@ -249,7 +254,8 @@ void Statechart::drain(Level& level, Instance* parent) {
     processQueue(level, parent);
     --dispatchState().depth;
     level.processMutex.unlock();
-    if (level.queued.load(std::memory_order_seq_cst) == 0)
+    if (level.queued.load(std::memory_order_seq_cst) == 0 ||
+        stopping_.load(std::memory_order_relaxed) != 0)
       return;  // else one arrived while we unlocked
   }
 }

@@ -196,6 +196,8 @@ class Statechart {
   StateLibrary* library_ = nullptr;
   std::function<void(const RunResult&)> onFinished_;
 
+  // > 0 while stop() runs (see there).
+  std::atomic<int> stopping_{0};
   mutable std::mutex resultMutex_;
   std::condition_variable resultChanged_;
   std::optional<RunResult> result_;

@@ -39,3 +39,8 @@ endforeach()
 add_test(NAME runtime.no-membarrier
          COMMAND scc_runtime_tests --gtest_filter=LevelMutex.*:Concurrency.*:HeldLevel.*:PlainLeaves.*)
 set_tests_properties(runtime.no-membarrier PROPERTIES LABELS runtime TIMEOUT 300 ENVIRONMENT SCC_NO_MEMBARRIER=1)
+
+# The counter loop run long by scc run: flat memory, and a stop that comes (issue 16).
+add_test(NAME runtime.long-loop
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/long-loop.py $<TARGET_FILE:scc> ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(runtime.long-loop PROPERTIES LABELS runtime TIMEOUT 300)

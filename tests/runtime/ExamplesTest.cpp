@@ -1,5 +1,8 @@
 // The shipped examples run to the end state their README promises (with the plugins scc
 // ships; example user code is tested through scc run in tests/cli/run).
+#include <atomic>
+#include <thread>
+
 #include "RuntimeHarness.h"
 #include "scc/runtime/PluginLoader.h"
 
@@ -49,6 +52,30 @@ TEST_F(Examples, TimeoutAtTheTopBreaksTheRunningLeaves) {
   ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_EQ(r.endState, "Aborted");
   EXPECT_LT(r.durationMs, 5000) << "the 600 s Wait was broken, not waited for";
+}
+
+// The counter loop raises each event from onEnter, so start() itself runs the whole loop. A stop
+// from another thread (Ctrl-C, --timeout-ms) must still take effect at once, with the states
+// broken, not when the loop would have ended (issue 16).
+TEST_F(Examples, ALoopRaisedFromOnEnterStopsFromAnotherThread) {
+  auto chart = std::make_unique<runtime::Statechart>(h.program("CounterLoopGroup", "CountTo"));
+  std::atomic<bool> started{false};
+  std::thread runner([&] {
+    started = true;
+    chart->start({{"max", runtime::Value(std::int32_t{2'000'000'000})}});  // ~8 min at full speed
+  });
+  while (!started)
+    std::this_thread::yield();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  auto before = std::chrono::steady_clock::now();
+  chart->stop(runtime::RunResult::Outcome::Stopped);
+  runner.join();  // start() returns once the loop has let go
+  auto took = std::chrono::steady_clock::now() - before;
+  runtime::RunResult r = chart->wait(std::chrono::seconds(5));
+  EXPECT_EQ(r.outcome, runtime::RunResult::Outcome::Stopped) << r.reason;
+  EXPECT_LT(std::chrono::duration_cast<std::chrono::milliseconds>(took).count(), 2000)
+      << "the stop waited for the loop";
+  EXPECT_GT(chart->eventsProcessed(), 100U) << "the loop did not run before the stop";
 }
 
 }  // namespace
