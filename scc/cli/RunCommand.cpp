@@ -148,9 +148,10 @@ std::vector<runtime::GroupRuntime> groupRuntimes(const resolve::Workspace& works
   return out;
 }
 
-// `ms` from now, saturated: a timeout of a million years is none.
+// `ms` from now, saturated at a century: steady_clock counts nanoseconds in 64 bits, and
+// --timeout-ms 9.2e12 and more would overflow into a deadline in the past.
 std::chrono::steady_clock::time_point deadlineAfter(long ms) {
-  constexpr long kMaxMs = 1000L * 3600 * 24 * 365 * 1000;
+  constexpr long kMaxMs = 1000L * 3600 * 24 * 365 * 100;
   return std::chrono::steady_clock::now() + std::chrono::milliseconds(std::min(ms, kMaxMs));
 }
 
