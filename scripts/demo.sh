@@ -5,10 +5,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
 bash scripts/install-deps.sh --demo
-# Only what the demo runs: scc, its offerer, the simulation and the example plugins (no tests,
-# benchmarks or Clang tooling; scripts/test.sh builds those into the same folder).
-bash scripts/build.sh -DSCC_BUILD_TESTS=OFF -DSCC_BUILD_BENCH=OFF -DSCC_WITH_TOOLING=OFF
-scc=build/scc/cli/scc
+# Only what the demo runs, in Release: scc, its offerer, the simulation and the example plugins
+# (no tests, benchmarks or Clang tooling). scripts/test.sh builds the same tree, and the rest
+# into ./build.
+bash scripts/build.sh --dir build-release -DCMAKE_BUILD_TYPE=Release -DSCC_BUILD_TESTS=OFF -DSCC_BUILD_BENCH=OFF \
+  -DSCC_WITH_TOOLING=OFF
+scc=build-release/scc/cli/scc
 ex=examples
 say() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
 
@@ -32,13 +34,13 @@ for p in TableHeightSimulation TableHeightReal; do
 done
 
 say "scc run: a state with C++ user code, built with scc_add_statechart_group"
-$scc run --plugin-path build/examples/plugins \
+$scc run --plugin-path build-release/examples/plugins \
   $ex/Statistics/source/Statistics/statecharts/StatisticsGroup/StatisticsGroup.scgxml Describe -i 'values=[3, 1, 4, 1, 5]'
 
 say "scc run on a simulated robot: the YouBot picks the cube from the table and places it elsewhere"
 # ODE at 1 kHz, as fast as the machine allows; the chart (examples/RobotSkills) is made of skill
 # states (MoveJoints, OpenHand, CloseHand) whose user code talks to the simulated units.
-$scc run --scene $ex/robots/youbot-table.scene.json --sim-speed max --plugin-path build/examples/plugins \
+$scc run --scene $ex/robots/youbot-table.scene.json --sim-speed max --plugin-path build-release/examples/plugins \
   $ex/RobotSkills/source/RobotSkills/statecharts/PickAndPlaceGroup/PickAndPlaceGroup.scgxml PickAndPlace
 
 say "done in $((SECONDS - start)) s (packages, build and demo)"

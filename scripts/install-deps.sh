@@ -28,8 +28,8 @@ full=(
   # with network namespaces (tests/ice/scripts/icegrid-netns.sh, tests/cli/deploy)
   libgtest-dev libgmock-dev python3 zeroc-icegrid zeroc-ice-utils iproute2
   # benchmarks (bench/): Google Benchmark, Boost.Statechart as the runtime's baseline, hyperfine
-  # and xmllint as the validate and generate baselines
-  libbenchmark-dev libboost-dev hyperfine libxml2-utils
+  # and /usr/bin/time for whole processes, xmllint as the validate baseline
+  libbenchmark-dev libboost-dev hyperfine time libxml2-utils
 )
 
 packages=("${demo[@]}")
