@@ -13,6 +13,11 @@ function(scc_warnings target)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(${target} PRIVATE -Wno-restrict)
   endif()
+  # Clang 19 reports libstdc++ 12's own use of the deprecated get_temporary_buffer (inside
+  # std::stable_sort) as ours.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 19)
+    target_compile_options(${target} PRIVATE -Wno-deprecated-declarations)
+  endif()
 endfunction()
 
 # scc_library(name SOURCES ... DEPS ...): one shared library per compiler stage. Its usage

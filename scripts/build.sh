@@ -7,8 +7,9 @@ cd "$(dirname "$0")/.."
 dir=build
 if [[ "${1:-}" == --dir ]]; then dir=$2; shift 2; fi
 jobs=$(nproc 2>/dev/null || echo 2)
-# ccache: paths under the source tree are hashed relative to it, so another clone hits too.
-export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
+# ccache: paths under the source tree are hashed relative to it and the build folder is not
+# hashed, so another clone (CI's) hits too; its debug info may then name the first clone's folder.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD} CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
 mkdir -p "$dir"
 if ! cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCC_WERROR=ON "$@" >"$dir/configure.log" 2>&1; then
   cat "$dir/configure.log" >&2

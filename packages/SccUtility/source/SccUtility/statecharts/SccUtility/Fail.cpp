@@ -1,0 +1,7 @@
+#include "Fail.h"
+
+namespace SccUtility {
+
+void Fail::onEnter() { fail(in.getreason()); }
+
+}  // namespace SccUtility
