@@ -76,11 +76,16 @@ void Workspace::scanUnsorted(const fs::path& root, std::vector<fs::path>& groupF
       if (fs::exists(p / "CMakeCache.txt", typeEc)) it.disable_recursion_pending();
       continue;
     }
-    if (p.extension() == ".scgxml") {
-      groupFiles.push_back(p);
-    } else if (startsWith(name, "StatechartProfiles-") && p.extension() == ".xml") {
-      profileFiles.push_back(p);
+    bool group = p.extension() == ".scgxml";
+    bool profiles = startsWith(name, "StatechartProfiles-") && p.extension() == ".xml";
+    if (!group && !profiles) continue;
+    if (it->is_symlink(typeEc) && !resolvesInside(root, p)) {
+      diags_.report(Rule::IoUnreadable, SourceLoc{sources_.addPath(p.string()), 0, 0, 0},
+                    "'" + p.string() + "' is a symbolic link to a file outside '" + root.string() +
+                        "'; it is not read");
+      continue;
     }
+    (group ? groupFiles : profileFiles).push_back(p);
   }
 }
 
@@ -181,7 +186,7 @@ struct Workspace::StateJob {
 };
 
 struct Workspace::GroupJob {
-  enum class Step { Skip, Outside, Load };
+  enum class Step { Skip, Outside, OutsideByLink, Load };
   struct EntryStep {
     Step step = Step::Skip;
     std::size_t job = 0;  // Load: the index in the state jobs
@@ -242,6 +247,18 @@ void Workspace::loadGroups(const std::vector<fs::path>& files) {
     commitGroup(job, stateJobs);
 }
 
+namespace {
+// The same as staysInside() after symbolic links: a state file that is a link, or a path through
+// a linked folder, must resolve into the group's folder. Only links cost a realpath; a plain
+// file beside the group file needs one lstat.
+bool stateFileResolvesInside(const fs::path& groupDir, const std::string& filename) {
+  fs::path relative(filename);
+  std::error_code ec;
+  if (!relative.has_parent_path() && !fs::is_symlink(groupDir / relative, ec)) return true;
+  return resolvesInside(groupDir, groupDir / relative);
+}
+}  // namespace
+
 // Decides for each entry of the group whether its file is read.
 void Workspace::planStates(GroupJob& job, std::vector<StateJob>& stateJobs) {
   model::Group& group = *job.group;
@@ -257,6 +274,10 @@ void Workspace::planStates(GroupJob& job, std::vector<StateJob>& stateJobs) {
     // group file from elsewhere must not make scc read, and quote, any file on the machine.
     if (!staysInside(entry.filename)) {
       job.steps.push_back({GroupJob::Step::Outside});
+      continue;
+    }
+    if (!stateFileResolvesInside(group.dir, entry.filename)) {
+      job.steps.push_back({GroupJob::Step::OutsideByLink});
       continue;
     }
     job.steps.push_back({GroupJob::Step::Load, stateJobs.size()});
@@ -281,15 +302,17 @@ void Workspace::commitGroup(GroupJob& job, std::vector<StateJob>& stateJobs) {
     model::StateEntry& entry = group.states[k];
     const GroupJob::EntryStep& step = job.steps[k];
     if (step.step == GroupJob::Step::Skip) continue;
-    if (step.step == GroupJob::Step::Outside) {
+    if (step.step == GroupJob::Step::Outside || step.step == GroupJob::Step::OutsideByLink) {
       unreadable = true;
+      bool link = step.step == GroupJob::Step::OutsideByLink;
       diags_
           .report(Rule::GroupStateOutside, sources_.attributeLoc(entry.loc, "filename"),
                   "group '" + group.name + "' lists state file '" + entry.filename +
                       "', which is outside the group's folder; it is not read")
-          .note(
-              "state files are named relative to the group file and lie in its folder "
-              "(FORMAT.md)");
+          .note(link ? "it is a symbolic link, or a path through one, that resolves outside the group's "
+                       "folder; replace it with the file itself"
+                     : "state files are named relative to the group file and lie in its folder "
+                       "(FORMAT.md)");
       continue;
     }
     StateJob& s = stateJobs[step.job];
@@ -330,7 +353,8 @@ void Workspace::findOrphans(model::Group& group, const std::set<std::string>& li
   for (const auto& item : fs::directory_iterator(group.dir, ec)) {
     const fs::path& p = item.path();
     if (p.extension() == ".xml" && item.is_regular_file(ec) &&
-        !listed.contains(p.filename().string())) {
+        !listed.contains(p.filename().string()) &&
+        (!item.is_symlink(ec) || resolvesInside(group.dir, p))) {
       candidates.push_back(p);
     }
   }

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -23,6 +24,16 @@ bool staysInside(const fs::path& relative) {
   if (relative.empty() || relative.has_root_path()) return false;
   fs::path normal = relative.lexically_normal();
   return normal.empty() || *normal.begin() != "..";
+}
+
+bool resolvesInside(const fs::path& base, const fs::path& path) {
+  std::error_code ec;
+  fs::path realBase = fs::canonical(base, ec);
+  if (ec) return true;
+  fs::path real = fs::weakly_canonical(path, ec);
+  if (ec) return true;
+  auto [b, r] = std::mismatch(realBase.begin(), realBase.end(), real.begin(), real.end());
+  return b == realBase.end();
 }
 
 std::optional<std::string> readFile(const fs::path& path, std::string& error) {

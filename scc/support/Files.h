@@ -23,6 +23,12 @@ bool isMissing(const std::filesystem::path& path);
 // is refused before anything is read.
 bool staysInside(const std::filesystem::path& relative);
 
+// True unless `path`, with every symbolic link resolved, lies outside `base` (resolved too).
+// git and tar keep symlinks: one in a package that points at /etc/passwd or /proc/self/environ
+// must not make scc read, and quote, that file. Paths that cannot be resolved count as inside
+// (reading them reports the real error).
+bool resolvesInside(const std::filesystem::path& base, const std::filesystem::path& path);
+
 // Writes `contents` unless the file already holds exactly that; returns true if it wrote.
 // On failure sets `error` and returns false.
 bool writeFileIfChanged(const std::filesystem::path& path, const std::string& contents,
