@@ -34,12 +34,19 @@ bool loadGroupPlugins(const std::string& who, const std::vector<std::string>& pl
   std::vector<fs::path> extra(pluginPaths.begin(), pluginPaths.end());
   auto searchPath = runtime::pluginSearchPath(extra);
   for (const model::Group* g : groups) {
-    auto found = runtime::findPlugin(g->name, g->dir, searchPath);
+    auto found = runtime::findPlugin(g->name, searchPath);
     if (!found) {
-      if (hasUserCode(g->dir) && !registry.hasGroup(g->name)) {
+      std::error_code ec;
+      bool beside = fs::is_regular_file(g->dir / runtime::pluginFileName(g->name), ec);
+      if ((beside || hasUserCode(g->dir)) && !registry.hasGroup(g->name)) {
         std::cerr << who << ": warning: group '" << g->name << "' has C++ user code but no plugin "
-                  << runtime::pluginFileName(g->name) << " was found (searched --plugin-path, SCC_PLUGIN_PATH, "
-                  << "scc's plugins and " << g->dir.string() << "); its states run with empty phases\n";
+                  << runtime::pluginFileName(g->name) << " was found (searched --plugin-path, SCC_PLUGIN_PATH "
+                  << "and scc's plugins); its states run with empty phases\n";
+        if (beside) {
+          std::cerr << who << ": note: " << (g->dir / runtime::pluginFileName(g->name)).string()
+                    << " lies beside the group file but is not loaded: code in a package runs only from "
+                       "a folder you name with --plugin-path\n";
+        }
       }
       continue;
     }

@@ -105,7 +105,14 @@ int main(int argc, char** argv) {
       ->add_option("--timeout-ms", run.timeoutMs,
                    "Stop the run (onBreak) after N milliseconds; exit 3")
       ->type_name("N")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            // CLI11's PositiveNumber names its range with DBL_MAX written out (309 digits).
+            long ms = 0;
+            return CLI::detail::lexical_cast(text, ms) && ms > 0 ? std::string()
+                                                                : "must be a whole number of milliseconds above 0, got " + text;
+          },
+          "N > 0"));
   cmdRun
       ->add_option("--plugin", run.plugins,
                    "Load this group plugin (lib<Group>Plugin.so); repeatable")

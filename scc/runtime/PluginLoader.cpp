@@ -28,14 +28,12 @@ std::vector<fs::path> pluginSearchPath(const std::vector<fs::path>& extra) {
   return out;
 }
 
-std::optional<fs::path> findPlugin(const std::string& group, const fs::path& groupDir,
-                                   const std::vector<fs::path>& searchPath) {
+std::optional<fs::path> findPlugin(const std::string& group, const std::vector<fs::path>& searchPath) {
   std::error_code ec;
   std::string name = pluginFileName(group);
   for (const fs::path& dir : searchPath) {
     if (fs::is_regular_file(dir / name, ec)) return dir / name;
   }
-  if (fs::is_regular_file(groupDir / name, ec)) return groupDir / name;
   return std::nullopt;
 }
 

@@ -17,10 +17,11 @@ std::string pluginFileName(const std::string& group);
 std::vector<std::filesystem::path> pluginSearchPath(
     const std::vector<std::filesystem::path>& extra);
 
-// The plugin of `group`: looked up in `searchPath`, then in the group's folder.
+// The plugin of `group`, looked up in `searchPath` only. Never in the group's own folder: a
+// package from elsewhere must not run code (a library's constructors run at dlopen) because a
+// lib<Group>Plugin.so lies beside its group file; its folder must be named with --plugin-path.
 std::optional<std::filesystem::path> findPlugin(
-    const std::string& group, const std::filesystem::path& groupDir,
-    const std::vector<std::filesystem::path>& searchPath);
+    const std::string& group, const std::vector<std::filesystem::path>& searchPath);
 
 // Loads a plugin and lets it register its state classes; on failure sets `error`. Loaded
 // libraries stay loaded for the life of the process.

@@ -51,7 +51,10 @@ add_test(NAME ice.crash-test-200
 add_test(NAME ice.run-leaves-no-offerer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run-leaves-no-offerer.sh $<TARGET_FILE:scc>
                  $<TARGET_FILE:scc-offerer> $<TARGET_FILE:IceTestPlugin> ${CMAKE_CURRENT_SOURCE_DIR}/data)
-set_tests_properties(ice.crash-test-200 ice.run-leaves-no-offerer PROPERTIES LABELS ice TIMEOUT 120)
+add_test(NAME ice.offerer-hygiene
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/offerer-hygiene.sh $<TARGET_FILE:scc>
+                 $<TARGET_FILE:scc-offerer> $<TARGET_FILE:IceTestPlugin> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(ice.crash-test-200 ice.run-leaves-no-offerer ice.offerer-hygiene PROPERTIES LABELS ice TIMEOUT 120)
 
 # scc deploy + IceGrid across two network namespaces (needs CAP_NET_ADMIN, else skipped).
 add_test(NAME ice.icegrid-netns

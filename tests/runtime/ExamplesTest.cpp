@@ -13,7 +13,7 @@ class Examples : public ::testing::Test {
 protected:
   Examples() {
     std::string error;
-    auto utility = runtime::findPlugin("SccUtility", {}, runtime::pluginSearchPath({}));
+    auto utility = runtime::findPlugin("SccUtility", runtime::pluginSearchPath({}));
     if (!utility || !runtime::loadPlugin(*utility, h.registry, error)) {
       ADD_FAILURE() << "SccUtility plugin not found: " << error;
     }

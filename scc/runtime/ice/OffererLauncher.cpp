@@ -2,18 +2,49 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <linux/close_range.h>
 #include <sys/prctl.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <thread>
 
+#include "scc/runtime/SharedClock.h"
 #include "scc/runtime/ice/IceSetup.h"
 #include "scc/runtime/ice/LocalLocator.h"
 
 namespace scc::wire {
 
 namespace {
+// Marks every descriptor from 3 up close-on-exec in the forked child (async-signal-safe), but
+// `keep` (the simulation's shared clock, whose number the offerer finds in its environment):
+// the parent's trace file, the locator's listening socket and Ice's pipes must not stay open in
+// an offerer that outlives the run. close_range(2) does it at once (Linux 5.11); else one fcntl
+// per descriptor up to `maxFd`, known before the fork.
+void closeOnExecFrom3(int maxFd, int keep) {
+  if (syscall(SYS_close_range, 3U, ~0U, CLOSE_RANGE_CLOEXEC) != 0) {
+    for (int fd = 3; fd < maxFd; ++fd) {
+      int flags = fcntl(fd, F_GETFD);
+      if (flags >= 0) fcntl(fd, F_SETFD, flags | FD_CLOEXEC);
+    }
+  }
+  if (keep < 3) return;
+  int flags = fcntl(keep, F_GETFD);
+  if (flags >= 0) fcntl(keep, F_SETFD, flags & ~FD_CLOEXEC);
+}
+
+// The descriptor named by SCC_SIM_CLOCK_FD, or -1.
+int sharedClockFd() {
+  const char* text = std::getenv(runtime::kSharedClockEnv);
+  if (text == nullptr || *text == '\0') return -1;
+  char* end = nullptr;
+  long fd = std::strtol(text, &end, 10);
+  return *end == '\0' && fd >= 0 && fd < 65536 ? static_cast<int>(fd) : -1;
+}
+
 std::string describeStatus(int status) {
   if (WIFSIGNALED(status)) return std::string("killed by signal ") + strsignal(WTERMSIG(status));
   if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
@@ -38,6 +69,9 @@ pid_t OffererLauncher::spawn(const std::string& group, std::string& error) {
     argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t parent = getpid();
+  long openMax = sysconf(_SC_OPEN_MAX);
+  int maxFd = openMax > 0 && openMax < 65536 ? static_cast<int>(openMax) : 65536;
+  int keepFd = sharedClockFd();
   // A pipe that closes on exec tells the parent whether exec worked.
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) {
@@ -60,6 +94,7 @@ pid_t OffererLauncher::spawn(const std::string& group, std::string& error) {
     sigemptyset(&none);
     sigprocmask(SIG_SETMASK, &none,
                 nullptr);  // scc run blocks SIGINT/SIGTERM for its signal thread
+    closeOnExecFrom3(maxFd, keepFd);
     execv(argv[0], argv.data());
     int e = errno;
     (void)!write(fds[1], &e, sizeof e);
@@ -88,6 +123,7 @@ bool OffererLauncher::start(const std::string& group, std::chrono::milliseconds 
     child = children_.back().get();
     child->group = group;
     child->pid = pid;
+    child->processGroup = pid;
   }
   child->watcher = std::thread([this, child] { watch(*child); });
   return waitReachable(group, pid, timeout, error);
@@ -144,12 +180,15 @@ void OffererLauncher::watch(Child& child) {
       }
     }
     // Crash recovery: a new process for the group; its visits' callers got Failure already
-    // (their connections closed with the old process).
+    // (their connections closed with the old process). What the old one left in its process
+    // group (a wrapper's offerer) goes first.
+    kill(-pid, SIGKILL);
     std::string error;
     pid_t next = spawn(child.group, error);
     {
       std::lock_guard lock(mutex_);
       child.pid = next;
+      if (next > 0) child.processGroup = next;
       if (next < 0 || stopping_) {
         if (next > 0) kill(next, SIGKILL);
         exited_.notify_all();
@@ -165,8 +204,10 @@ void OffererLauncher::stopAll(std::chrono::milliseconds grace) {
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
+    // The whole process group: an SCC_OFFERER wrapper that does not exec has the offerer as
+    // its child, in its group (the child made itself the group's leader before exec).
     for (const auto& c : children_) {
-      if (c->pid > 0) kill(c->pid, SIGTERM);
+      if (c->pid > 0) kill(-c->pid, SIGTERM);
     }
   }
   {
@@ -177,11 +218,23 @@ void OffererLauncher::stopAll(std::chrono::milliseconds grace) {
       }
       return true;
     };
-    if (!exited_.wait_for(lock, grace, allGone)) {
+    auto deadline = std::chrono::steady_clock::now() + grace;
+    if (!exited_.wait_until(lock, deadline, allGone)) {
       for (const auto& c : children_) {
-        if (c->pid > 0) kill(c->pid, SIGKILL);
+        if (c->pid > 0) kill(-c->pid, SIGKILL);
       }
       exited_.wait(lock, allGone);
+    }
+    // What is left of a group once its leader is gone (a wrapper's offerer still breaking its
+    // visits) gets the rest of the grace, then SIGKILL.
+    for (const auto& c : children_) {
+      if (c->processGroup <= 0) continue;
+      while (kill(-c->processGroup, 0) == 0 && std::chrono::steady_clock::now() < deadline) {
+        lock.unlock();
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        lock.lock();
+      }
+      kill(-c->processGroup, SIGKILL);
     }
   }
   for (const auto& c : children_) {

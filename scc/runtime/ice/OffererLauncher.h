@@ -51,6 +51,7 @@ class OffererLauncher {
   struct Child {
     std::string group;
     pid_t pid = -1;
+    pid_t processGroup = -1;  // the last process's group (its id is that pid), swept at the end
     std::thread watcher;
   };
   pid_t spawn(const std::string& group, std::string& error);
