@@ -236,12 +236,14 @@ int serve(int argc, char** argv, const sigset_t& signals) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // SIGINT/SIGTERM end the offerer cleanly: one thread waits for them (blocked before any
-  // thread starts, so every thread inherits the mask).
+  // SIGINT, SIGTERM, SIGHUP and SIGQUIT end the offerer cleanly: one thread waits for them
+  // (blocked before any thread starts, so every thread inherits the mask).
   sigset_t signals;
   sigemptyset(&signals);
   sigaddset(&signals, SIGINT);
   sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGHUP);
+  sigaddset(&signals, SIGQUIT);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
   try {

@@ -180,12 +180,15 @@ int waitForSignal(const sigset_t& signals,
 }  // namespace
 
 int runRun(const RunOptions& options) {
-  // Ctrl-C and SIGTERM go to one thread that stops the chart cleanly (onBreak runs). Blocked
+  // Ctrl-C, SIGTERM, SIGHUP (the terminal or ssh session closed) and SIGQUIT go to one thread
+  // that stops the chart cleanly (onBreak runs, the result is printed). Blocked
   // here, before any thread exists, so that every later thread inherits the mask.
   sigset_t signals;
   sigemptyset(&signals);
   sigaddset(&signals, SIGINT);
   sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGHUP);
+  sigaddset(&signals, SIGQUIT);
   sigaddset(&signals, SIGUSR1);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The counter loop of examples/CounterLoop as a user runs it (scc run --single-process), long
-(issue 16): its peak RSS stays flat from 100k to 3M loops, and --timeout-ms, SIGINT and SIGTERM
-stop an endless loop at once with its states broken and exit 3.
+(issue 16): its peak RSS stays flat from 100k to 3M loops, and --timeout-ms, SIGINT, SIGTERM,
+SIGHUP and SIGQUIT stop an endless loop at once with its states broken and exit 3.
 
 usage: long-loop.py SCC EXAMPLES_DIR
 """
@@ -70,8 +70,8 @@ def stopped(how, expect):
 
 
 stopped("timeout", "the run timed out")
-stopped(signal.SIGINT, "the run was stopped")
-stopped(signal.SIGTERM, "the run was stopped")
+for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT):
+    stopped(sig, "the run was stopped")
 
 for f in failures:
     print("FAIL:", f)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # scc run stops every offerer it started, whatever ends the run: Ctrl-C (SIGINT), SIGTERM,
-# --timeout-ms, and even a kill -9 of scc run itself (the offerers die with their parent).
-# The remote state Hold of the offerer is broken first in the first three (its onBreak runs).
+# SIGHUP (the terminal or ssh session closed), SIGQUIT, --timeout-ms, and even a kill -9 of scc
+# run itself (the offerers die with their parent). The remote state Hold of the offerer is broken
+# first in all but the last (its onBreak runs).
 # usage: run-leaves-no-offerer.sh SCC SCC-OFFERER PLUGIN DATA
 source "$(dirname "$0")/lib.sh"
 plugin=$3 group=$4/IceTests/source/IceTests/statecharts/IceMainGroup/IceMainGroup.scgxml
@@ -27,7 +28,7 @@ check_end() {  # name expected-exit status expected-message
   expect_no_offerer_left 2
 }
 
-for sig in INT TERM; do
+for sig in INT TERM HUP QUIT; do
   : > "$tmp/pids"
   start_run "$sig"
   kill -"$sig" "$run_pid"
