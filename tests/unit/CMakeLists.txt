@@ -1,8 +1,8 @@
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
 if(NOT SCC_HAVE_SAMPLES)
-  # RoundTripTest is all about the samples; two more tests are under #ifdef SCC_SAMPLES_DIR.
+  # RoundTripTest (two tests) is all about the samples; three more are under #ifdef SCC_SAMPLES_DIR.
   list(REMOVE_ITEM unit_sources ${CMAKE_CURRENT_SOURCE_DIR}/RoundTripTest.cpp)
-  scc_leave_out_sample_tests(3)
+  scc_leave_out_sample_tests(5)
 endif()
 add_executable(scc_unit_tests ${unit_sources})
 target_link_libraries(scc_unit_tests PRIVATE scc_check GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json)

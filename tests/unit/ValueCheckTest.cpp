@@ -100,6 +100,7 @@ TEST(ValueCheck, AcceptsTheOrdinaryValueOfEveryKindItHandles) {
   }
 }
 
+#ifdef SCC_SAMPLES_DIR  // the real samples, where they are
 TEST(ValueCheck, AcceptsMostDefaultsOfTheSamplesAndNoneTheDecoderRefuses) {
   int total = 0;
   int known = 0;
@@ -127,6 +128,7 @@ TEST(ValueCheck, AcceptsMostDefaultsOfTheSamplesAndNoneTheDecoderRefuses) {
   EXPECT_GE(total, 40);
   EXPECT_GE(known * 10, total * 9) << known << " of " << total;
 }
+#endif
 
 TEST(ValueCheck, LeavesTheEdgesToTheDecoder) {
   // Each is refused by the fast path (not known); the decoder decides.

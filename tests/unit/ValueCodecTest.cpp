@@ -136,6 +136,7 @@ TEST(ValueCodecSamples, Float) {
       R"({"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":0.2618}})");
 }
 
+#ifdef SCC_SAMPLES_DIR  // the real samples, where they are
 TEST(ValueCodecSamples, EveryDefaultValueOfEverySampleParsesAsItsParameterType) {
   int checked = 0;
   for (const auto& path : test::sampleStatechartFiles()) {
@@ -162,6 +163,7 @@ TEST(ValueCodecSamples, EveryDefaultValueOfEverySampleParsesAsItsParameterType) 
   }
   EXPECT_GE(checked, 40);  // the samples hold dozens of defaults; none may be skipped silently
 }
+#endif
 
 // ---------------------------------------------------------------------------------------------
 // Every FORMAT.md type: the exact encoding scc writes, and that it reads back.
