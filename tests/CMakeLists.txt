@@ -40,6 +40,6 @@ endif()
 
 if(NOT SCC_HAVE_SAMPLES)
   get_property(left_out GLOBAL PROPERTY SCC_SAMPLE_TESTS_LEFT_OUT)
-  message(STATUS "ArmarX samples not found at ${SCC_SAMPLES_DIR}: ${left_out} tests over the real samples (CLI, generated code, unit suites) are "
+  message(STATUS "ArmarX samples not found at ${SCC_SAMPLES_DIR}: ${left_out} tests or test suites over the real samples (CLI, generated code, unit) are "
                  "left out; set -DSCC_SAMPLES_DIR=<folder with MANIFEST.txt> to run them")
 endif()
