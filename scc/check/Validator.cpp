@@ -47,23 +47,13 @@ const std::vector<CheckContext::ProfileCheck>& CheckContext::profilesToCheck(
     const std::set<std::string>& more = namedProfiles(*targetGroup);
     named.insert(more.begin(), more.end());
   }
-  // The named profiles and their descendants, in tree order; named ones the tree does not know
-  // after them (SCC1307 warns about those).
-  std::set<std::string> wanted;
-  for (const std::string& name : named) {
-    const model::Profile* p = ws.profiles().find(name);
-    if (p == nullptr) continue;
-    std::vector<const model::Profile*> todo{p};
-    while (!todo.empty()) {
-      const model::Profile* q = todo.back();
-      todo.pop_back();
-      if (wanted.insert(q->name).second)
-        todo.insert(todo.end(), q->children.begin(), q->children.end());
-    }
-  }
+  // The named profiles and their descendants (a profile whose lineage holds a named one), in
+  // tree order; named ones the tree does not know after them (SCC1307 warns about those).
   std::vector<ProfileCheck>& out = it->second;
   for (const std::string& name : ws.profiles().names()) {
-    if (wanted.count(name) != 0) out.push_back(check(name));
+    ProfileCheck c = check(name);
+    if (std::any_of(c.lineage.begin(), c.lineage.end(), [&](const std::string& l) { return named.count(l) != 0; }))
+      out.push_back(std::move(c));
   }
   for (const std::string& name : named) {
     if (ws.profiles().find(name) == nullptr) out.push_back(check(name));

@@ -234,7 +234,7 @@ void OffererLauncher::stopAll(std::chrono::milliseconds grace) {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
         lock.lock();
       }
-      kill(-c->processGroup, SIGKILL);
+      if (kill(-c->processGroup, 0) == 0) kill(-c->processGroup, SIGKILL);
     }
   }
   for (const auto& c : children_) {
