@@ -180,9 +180,11 @@ std::optional<std::vector<GeneratedFile>> generateGroup(const resolve::Workspace
     d.set("locals", parameterList(s.locals));
     d.set("outputs", parameterList(s.outputs));
     data events = data::type::list;
-    for (const std::string& ev : s.raisableEvents()) {
+    std::vector<std::string> raisable = s.raisableEvents();
+    for (std::size_t k = 0; k < raisable.size(); ++k) {
       data item;
-      item.set("name", ev);
+      item.set("name", raisable[k]);
+      item.set("index", std::to_string(k));  // its place in the signature's "ev:" list
       events.push_back(item);
     }
     d.set("events", events);

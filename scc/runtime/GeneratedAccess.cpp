@@ -1,26 +1,76 @@
 #include "scc/runtime/GeneratedAccess.h"
 
+#include <mutex>
+#include <type_traits>
+
+#include "scc/runtime/Dispatch.h"
+#include "scc/runtime/Instance.h"
+
+namespace scc::runtime {
+
+// Generated accessors read and write a parameter in place. The slot and the C++ type are the
+// XML's (the class's kSignature is checked when the program is built), so a number needs no
+// copy of a Value and no check of its type on the way.
+struct GeneratedAccessor {
+  using Table = UserState::Table;
+
+  template <typename T>
+  static constexpr bool kPlain = std::is_same_v<T, bool> || std::is_same_v<T, int> ||
+                                 std::is_same_v<T, float> || std::is_same_v<T, double>;
+
+  static ParamValues& values(Instance& i, Table table) {
+    return table == Table::Input ? i.inputs : table == Table::Local ? i.locals : i.outputs;
+  }
+
+  template <typename T>
+  static T read(const UserState& state, Table table, std::uint32_t slot) {
+    Instance& i = *state.instance_;
+    std::unique_lock<std::mutex> lock;
+    if (i.spec.hasRun) lock = std::unique_lock(i.paramMutex);
+    const Value& v = values(i, table).values.at(slot);
+    if constexpr (kPlain<T>) {
+      if (const T* plain = v.get<T>()) return *plain;
+    }
+    return valueAs<T>(v);  // an unset value throws, naming what it found
+  }
+
+  template <typename T>
+  static void write(UserState& state, Table table, std::uint32_t slot, const T& value) {
+    Instance& i = *state.instance_;
+    const ParamTable& spec = table == Table::Local ? i.spec.locals : i.spec.outputs;
+    if constexpr (kPlain<T>) {
+      if (!i.spec.hasRun && spec.params.at(slot).type == model::Type::single(TypeOf<T>::kind)) {
+        values(i, table).values[slot].assign(Value(value));
+        return;
+      }
+    }
+    state.write(table, slot, toValue(value));
+  }
+};
+
+}  // namespace scc::runtime
+
 namespace scc::runtime::generated {
 
 template <typename T>
 T input(const UserState& state, std::uint32_t slot) {
-  return valueAs<T>(state.inputAt(slot));
+  return GeneratedAccessor::read<T>(state, GeneratedAccessor::Table::Input, slot);
 }
 template <typename T>
 T local(const UserState& state, std::uint32_t slot) {
-  return valueAs<T>(state.localAt(slot));
+  return GeneratedAccessor::read<T>(state, GeneratedAccessor::Table::Local, slot);
 }
 template <typename T>
 T output(const UserState& state, std::uint32_t slot) {
-  return valueAs<T>(state.outputAt(slot));
+  return GeneratedAccessor::read<T>(state, GeneratedAccessor::Table::Output, slot);
 }
 template <typename T>
 void setLocal(UserState& state, std::uint32_t slot, const T& value) {
-  state.setLocalAt(slot, toValue(value));
+  GeneratedAccessor::write(state, GeneratedAccessor::Table::Local, slot, value);
 }
 template <typename T>
 void setOutput(UserState& state, std::uint32_t slot, const T& value) {
-  state.setOutputAt(slot, toValue(value));
+  GeneratedAccessor::write(state, GeneratedAccessor::Table::Output, slot, value);
 }
 
 // Every single type, and List(T) and Map(T) of each (scc/gen/CppNames.cpp names the same set).

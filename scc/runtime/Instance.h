@@ -20,6 +20,7 @@ namespace scc::runtime {
 
 class RemoteStates;
 class UserState;
+struct DispatchState;
 
 // One parameter table's values; an unset parameter holds std::monostate.
 struct ParamValues {
@@ -39,6 +40,15 @@ struct Level {
   RingQueue<Event> queue;
   std::atomic<std::uint32_t> queued{0};  // queue.size(), readable without the lock
   LevelMutex processMutex;               // held while a thread processes or breaks this level
+  // Events that the thread processing this level posts to it (a state raising an event from
+  // onEnter: the loop of a counter), queued without queueMutex: only a holder of processMutex
+  // touches `own`, and it is empty whenever processMutex is free. An event goes here only
+  // while `queue` is empty, so every event in `own` was posted before every event in `queue`
+  // and taking `own` first keeps the level's order.
+  RingQueue<Event> own;
+  // The thread that processes the level's events now (set and cleared by that thread while it
+  // holds processMutex): a poster that finds itself here may use `own`.
+  std::atomic<const DispatchState*> processor{nullptr};
   // Counters, written only by the thread holding processMutex (so no read-modify-write).
   std::atomic<std::uint64_t> processed{0};
   std::atomic<std::uint64_t> dropped{0};

@@ -192,13 +192,22 @@ void Statechart::post(Event&& e) {
   if (trace_ != nullptr) trace_->eventSent(e);
   Instance* parent = e.source->parent;
   Level& level = levelOf(*e.source);
+  // This thread processes the level (an event raised from onEnter): queue it unlocked.
+  if (level.processor.load(std::memory_order_relaxed) == &ds &&
+      level.queued.load(std::memory_order_seq_cst) == 0) {
+    level.own.push(std::move(e));
+    return;
+  }
   // Fast path: nothing is queued before this event and the level is free; process it here,
   // without a trip through the queue.
   if (ds.depth == 0 && level.queued.load(std::memory_order_seq_cst) == 0 &&
       level.processMutex.try_lock()) {
     ++ds.depth;
+    level.processor.store(&ds, std::memory_order_relaxed);
     dispatch(level, parent, e);
-    if (level.queued.load(std::memory_order_seq_cst) != 0) processQueue(level, parent);
+    if (!level.own.empty() || level.queued.load(std::memory_order_seq_cst) != 0)
+      processQueue(level, parent);
+    level.processor.store(nullptr, std::memory_order_relaxed);
     --ds.depth;
     level.processMutex.unlock();
     if (level.queued.load(std::memory_order_seq_cst) != 0) drain(level, parent);
@@ -233,10 +242,15 @@ inline __attribute__((always_inline)) void Statechart::dispatch(Level& level, In
 }
 
 void Statechart::processQueue(Level& level, Instance* parent) {
-  while (level.queued.load(std::memory_order_seq_cst) != 0) {
-    if (stopping_.load(std::memory_order_relaxed) != 0) return;  // the stop drains what is left
+  while (!level.own.empty() || level.queued.load(std::memory_order_seq_cst) != 0) {
+    if (stopping_.load(std::memory_order_relaxed) != 0) {
+      handBackOwn(level);
+      return;  // the stop drains what is left
+    }
     Event e;
-    {
+    if (!level.own.empty()) {
+      e = level.own.pop();
+    } else {
       std::lock_guard lock(level.queueMutex);
       if (level.queue.empty()) break;
       e = level.queue.pop();
@@ -246,13 +260,27 @@ void Statechart::processQueue(Level& level, Instance* parent) {
   }
 }
 
+void Statechart::handBackOwn(Level& level) {
+  if (level.own.empty()) return;
+  std::vector<Event> events;
+  while (!level.own.empty())
+    events.push_back(level.own.pop());
+  std::lock_guard lock(level.queueMutex);
+  for (auto it = events.rbegin(); it != events.rend(); ++it)
+    level.queue.pushFront(std::move(*it));
+  level.queued.store(static_cast<std::uint32_t>(level.queue.size()), std::memory_order_seq_cst);
+}
+
 void Statechart::drain(Level& level, Instance* parent) {
   while (true) {
     // A holder re-checks the queue after unlocking; the fence makes sure it sees our event.
     if (!level.processMutex.tryLockAfterPosting()) return;
-    ++dispatchState().depth;
+    DispatchState& ds = dispatchState();
+    ++ds.depth;
+    level.processor.store(&ds, std::memory_order_relaxed);
     processQueue(level, parent);
-    --dispatchState().depth;
+    level.processor.store(nullptr, std::memory_order_relaxed);
+    --ds.depth;
     level.processMutex.unlock();
     if (level.queued.load(std::memory_order_seq_cst) == 0 ||
         stopping_.load(std::memory_order_relaxed) != 0)

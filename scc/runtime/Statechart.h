@@ -133,6 +133,7 @@ class Statechart {
   void postForVisit(Instance& i, std::uint64_t generation, EventId event);
   void drain(Level& level, Instance* parent);
   void processQueue(Level& level, Instance* parent);
+  void handBackOwn(Level& level);  // Level::own into the front of Level::queue
   void dispatch(Level& level, Instance* parent, Event& e);
   void process(Level& level, Instance& parent, Event& e);
   void processTop(Event& e);

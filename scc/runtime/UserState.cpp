@@ -168,6 +168,18 @@ void UserState::sendEventId(EventId event, EventParameters params) {
   chart_->post(std::move(e));
 }
 
+EventId UserState::eventIdAt(std::uint32_t index) const {
+  return instance_->spec.events.at(index);
+}
+
+void UserState::sendEventAt(std::uint32_t index) {
+  Event e;
+  e.id = instance_->spec.events.at(index);
+  e.source = instance_;
+  e.generation = currentVisit();
+  chart_->post(std::move(e));
+}
+
 void UserState::sendEvent(std::string_view event, EventParameters params) {
   sendEventId(eventId(event), std::move(params));
 }

@@ -117,9 +117,13 @@ class UserState {
   void setLocalAt(std::uint32_t slot, Value value);
   void setOutputAt(std::uint32_t slot, Value value);
   void sendEventId(EventId event, EventParameters params = {});
+  // The state's raisable events by their place in its XML (model::State::raisableEvents).
+  [[nodiscard]] EventId eventIdAt(std::uint32_t index) const;
+  void sendEventAt(std::uint32_t index);
 
  private:
   friend class Statechart;
+  friend struct GeneratedAccessor;  // GeneratedAccess.cpp: typed access in place
   enum class Table { Input, Local, Output };
   [[nodiscard]] Value read(Table table, std::uint32_t slot) const;
   [[nodiscard]] bool isSet(Table table, std::uint32_t slot) const;

@@ -1,7 +1,7 @@
 # Runtime tests: the executor on real-looking charts (data/) with user classes defined in the
 # tests. The same tests run under ThreadSanitizer (label tsan) and AddressSanitizer (label
 # asan); those builds compile the runtime into the test binary with instrumentation.
-set(runtime_test_sources ConcurrencyTest.cpp ConditionsTest.cpp HeldLevelTest.cpp LevelMutexTest.cpp LifecycleTest.cpp MappingTest.cpp PhaseTest.cpp PlainLeavesTest.cpp RemoteStatesTest.cpp)
+set(runtime_test_sources ConcurrencyTest.cpp ConditionsTest.cpp EventOrderTest.cpp HeldLevelTest.cpp LevelMutexTest.cpp LifecycleTest.cpp MappingTest.cpp PhaseTest.cpp PlainLeavesTest.cpp RemoteStatesTest.cpp)
 set(runtime_test_defs SCC_RUNTIME_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                       SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
