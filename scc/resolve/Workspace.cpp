@@ -74,6 +74,15 @@ void Workspace::scanUnsorted(const fs::path& root, std::vector<fs::path>& groupF
       // Hidden folders (.git, .cache) and build trees hold no groups of their own.
       if (!name.empty() && name[0] == '.') it.disable_recursion_pending();
       if (fs::exists(p / "CMakeCache.txt", typeEc)) it.disable_recursion_pending();
+      // A folder that cannot be listed may hold groups: say so instead of skipping it.
+      std::error_code listEc;
+      fs::directory_iterator probe(p, listEc);
+      if (listEc && it.recursion_pending()) {
+        diags_.report(Rule::IoUnreadable, SourceLoc{sources_.addPath(p.string()), 0, 0, 0},
+                      "cannot read folder '" + p.string() + "': " + listEc.message() +
+                          "; the groups in it are not checked");
+        it.disable_recursion_pending();
+      }
       continue;
     }
     bool group = p.extension() == ".scgxml";

@@ -20,3 +20,8 @@ foreach(t IN LISTS cli_tests)
     set_tests_properties(cli.${name} PROPERTIES TIMEOUT 900)
   endif()
 endforeach()
+
+add_test(NAME cli.badinput.unreadable-folder
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/unreadable-folder.sh $<TARGET_FILE:scc>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/badinput/data)
+set_tests_properties(cli.badinput.unreadable-folder PROPERTIES LABELS cli TIMEOUT 60 SKIP_RETURN_CODE 77)

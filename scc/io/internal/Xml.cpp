@@ -98,7 +98,8 @@ std::string_view wideEncoding(std::string_view text) {
 
 // Reports what makes the text unreadable before libxml2 sees it: nothing in it, or a wide
 // encoding. False if it did.
-bool checkText(FileId file, std::string_view text, DiagnosticEngine& diags) {
+bool checkText(FileId file, std::string_view text, const SourceManager& sources,
+               DiagnosticEngine& diags) {
   if (trim(text).empty()) {
     diags.report(Rule::XmlMalformed, SourceLoc{file, 0, 0, 0},
                  text.empty() ? "the file is empty" : "the file holds nothing but white space");
@@ -111,6 +112,20 @@ bool checkText(FileId file, std::string_view text, DiagnosticEngine& diags) {
         .note("convert it, e.g. iconv -f " + std::string(wide) +
               " -t UTF-8, and set encoding=\"utf-8\" in its "
               "XML declaration");
+    return false;
+  }
+  // libxml2 stops at a NUL byte as at the end of the text: whatever follows one would be
+  // neither parsed nor reported, and `scc format` would drop it. (A file that does not even
+  // start like XML gets the parser's own error.)
+  std::string_view start = trim(text);
+  if (start.starts_with("\xEF\xBB\xBF")) start.remove_prefix(3);
+  std::size_t nul = text.find('\0');
+  if (nul != std::string_view::npos && start.starts_with('<')) {
+    SourceLoc loc = sources.locationOf(file, nul);
+    diags.report(Rule::XmlMalformed, loc, "the file holds a NUL byte; statechart files are text")
+        .note(
+            "XML parsers stop at a NUL: the " + std::to_string(text.size() - nul - 1) +
+            " bytes after it would be ignored; remove it (and whatever a tool appended after it)");
     return false;
   }
   return true;
@@ -141,7 +156,7 @@ DocPtr parseXml(FileId file, const SourceManager& sources, DiagnosticEngine& dia
     diags.report(Rule::IoUnreadable, SourceLoc{file, 0, 0, 0}, "file is too large to be a statechart file (over 1 GiB)");
     return nullptr;
   }
-  if (!checkText(file, text, diags)) return nullptr;
+  if (!checkText(file, text, sources, diags)) return nullptr;
   xmlParserCtxtPtr ctxt = threadParserContext();
   if (ctxt == nullptr) {
     diags.report(Rule::IoUnreadable, SourceLoc{file, 0, 0, 0}, "out of memory creating the XML parser");
