@@ -1,6 +1,6 @@
 find_package(CLI11 CONFIG REQUIRED)
 
-add_library(scc_cli_commands STATIC Session.cpp ValidateCommand.cpp FormatCommand.cpp RunCommand.cpp
+add_library(scc_cli_commands STATIC Session.cpp ValidateCommand.cpp FormatCommand.cpp RunCommand.cpp RunSignals.cpp
                                     GenerateCommand.cpp GroupPlugins.cpp DistributedRun.cpp DeployCommand.cpp
                                     DeployDescriptor.cpp)
 target_link_libraries(scc_cli_commands PUBLIC scc_check scc_gen scc_runtime scc_runtime_ice)

@@ -17,6 +17,7 @@
 #include "scc/cli/Commands.h"
 #include "scc/cli/DistributedRun.h"
 #include "scc/cli/GroupPlugins.h"
+#include "scc/cli/RunSignals.h"
 #include "scc/cli/Session.h"
 #include "scc/cli/SimRun.h"
 #include "scc/io/ValueCodec.h"
@@ -148,49 +149,12 @@ std::vector<runtime::GroupRuntime> groupRuntimes(const resolve::Workspace& works
   return out;
 }
 
-// `ms` from now, saturated at a century: steady_clock counts nanoseconds in 64 bits, and
-// --timeout-ms 9.2e12 and more would overflow into a deadline in the past.
-std::chrono::steady_clock::time_point deadlineAfter(long ms) {
-  constexpr long kMaxMs = 1000L * 3600 * 24 * 365 * 100;
-  return std::chrono::steady_clock::now() + std::chrono::milliseconds(std::min(ms, kMaxMs));
-}
-
-// The next of `signals`, or 0 once `deadline` has passed.
-int waitForSignal(const sigset_t& signals,
-                  std::optional<std::chrono::steady_clock::time_point> deadline) {
-  while (true) {
-    if (!deadline) {
-      int sig = 0;
-      if (sigwait(&signals, &sig) == 0) return sig;
-      continue;
-    }
-    auto left = *deadline - std::chrono::steady_clock::now();
-    if (left <= std::chrono::steady_clock::duration::zero()) return 0;
-    auto secs = std::chrono::duration_cast<std::chrono::seconds>(left);
-    timespec ts{static_cast<time_t>(secs.count()),
-                static_cast<long>(
-                    std::chrono::duration_cast<std::chrono::nanoseconds>(left - secs).count())};
-    int sig = sigtimedwait(&signals, nullptr, &ts);
-    if (sig > 0) return sig;
-    if (errno == EAGAIN) return 0;
-    // EINTR: go on waiting for what is left
-  }
-}
-
 }  // namespace
 
 int runRun(const RunOptions& options) {
-  // Ctrl-C, SIGTERM, SIGHUP (the terminal or ssh session closed) and SIGQUIT go to one thread
-  // that stops the chart cleanly (onBreak runs, the result is printed). Blocked
-  // here, before any thread exists, so that every later thread inherits the mask.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGHUP);
-  sigaddset(&signals, SIGQUIT);
-  sigaddset(&signals, SIGUSR1);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  // Every phase answers SIGINT, SIGTERM, SIGHUP and SIGQUIT (RunSignals.h). Constructed
+  // first, before any thread exists, so that every later thread inherits the blocked signals.
+  RunSignals signals;
 
   if (options.singleProcess && (options.locator || options.iceConfig))
     return usageError(
@@ -229,6 +193,7 @@ int runRun(const RunOptions& options) {
 
   std::unique_ptr<runtime::Trace> trace;
   if (options.trace) {
+    signals.phase("opening the trace '" + *options.trace + "'");
     trace = std::make_unique<runtime::Trace>(*options.trace, **program);
     if (!trace->ok()) return usageError("cannot write the trace to '" + *options.trace + "'");
   }
@@ -277,6 +242,7 @@ int runRun(const RunOptions& options) {
                   << '\n';
       };
     }
+    signals.phase("starting the offerers of " + scc::join(others, ", "));
     distributed = DistributedRun::start(
         options, {resolve::packageRootOf(options.groupFile).string()}, others, error, serve);
     if (!distributed) {
@@ -302,6 +268,11 @@ int runRun(const RunOptions& options) {
           std::make_unique<wire::IceComponentDirectory>(distributed->communicator(), names);
       std::vector<std::string> missing;
       std::cerr << "scc run: group '" << topGroup.name << "': waiting for its components\n";
+      std::vector<std::string> wanted;
+      for (const auto& name : names)
+        wanted.push_back(name.second);
+      signals.phase("waiting for the components of group '" + topGroup.name +
+                    "': " + scc::join(wanted, ", "));
       if (!topComponents->waitReachable(std::chrono::milliseconds(options.componentTimeoutMs),
                                         missing)) {
         std::cerr << "scc run: group '" << topGroup.name << "': components not reachable after "
@@ -331,28 +302,17 @@ int runRun(const RunOptions& options) {
   // loops from onEnter may never return from start() on this thread.
   std::optional<std::chrono::steady_clock::time_point> deadline;
   if (options.timeoutMs) deadline = deadlineAfter(*options.timeoutMs);
-  std::thread signalWatcher([&chart, signals, deadline] {
-    switch (waitForSignal(signals, deadline)) {
-      case SIGUSR1:
-        return;  // our own wake-up at the end of the run
-      case 0:
-        chart.stop(RunResult::Outcome::TimedOut);
-        return;
-      default:
-        chart.stop(RunResult::Outcome::Stopped);
-        return;
-    }
-  });
+  signals.watch(chart, deadline);
   chart.start(inputs);
   RunResult result = chart.wait();
-  pthread_kill(signalWatcher.native_handle(), SIGUSR1);
-  signalWatcher.join();
+  signals.release();
   if (distributed) distributed->stop();  // no offerer outlives the run
   if (sim) sim->stop();  // the robot's final state is the one at the end of the chart
 
   const std::string& top = (*program)->top()->name;
   printResult(result, top);
   if (sim) sim->report(std::cout);
+  if (options.result) signals.phase("writing the result to '" + *options.result + "'");
   if (options.result && !writeResult(*options.result, result, top)) {
     std::cerr << "scc run: cannot write the result to '" << *options.result << "'\n";
     return kExitInternal;

@@ -25,3 +25,9 @@ add_test(NAME cli.badinput.unreadable-folder
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/unreadable-folder.sh $<TARGET_FILE:scc>
                  ${CMAKE_CURRENT_SOURCE_DIR}/badinput/data)
 set_tests_properties(cli.badinput.unreadable-folder PROPERTIES LABELS cli TIMEOUT 60 SKIP_RETURN_CODE 77)
+
+# Signals in the phases around the chart's run: FIFOs as --trace/--result, offerers starting.
+add_test(NAME cli.run.pre-chart-signals
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/pre-chart-signals.py $<TARGET_FILE:scc>
+                 ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(cli.run.pre-chart-signals PROPERTIES LABELS cli TIMEOUT 120)

@@ -6,6 +6,7 @@
 // well-known object "kinematicUnit" (the name the group's configuration would otherwise give).
 #include <fcntl.h>
 #include <gmock/gmock.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -206,6 +207,40 @@ TEST(IceComponents, SccRunStartsTheTopGroupOnlyOnceItsComponentsAnswer) {
   EXPECT_EQ(WEXITSTATUS(status), 0) << slurp(log);
   EXPECT_THAT(slurp(log), HasSubstr("end state: Done"));
   EXPECT_THAT(slurp(log), HasSubstr("output joints = 3"));
+}
+
+// Ctrl-C while scc run waits for the components ends it at once, naming what it waited for
+// (before, the signal was ignored until the wait gave up).
+TEST(IceComponents, SccRunStopsAtOnceWhileWaitingForComponents) {
+  test::TempDir tmp;
+  const std::string log = tmp.file("run.log");
+  auto communicator = wire::makeCommunicator();
+  Ice::CommunicatorHolder holder(communicator);
+  auto locator = std::make_unique<wire::LocalLocator>(communicator);
+  const std::string group =
+      (test::iceData() / "source/IceTests/statecharts/IceComponentGroup/IceComponentGroup.scgxml")
+          .string();
+  pid_t pid =
+      spawnSccRun({"--no-default-package-path", "--plugin", SCC_ICE_TEST_PLUGIN, "--locator",
+                   locator->proxy(), "--component-timeout-ms", "60000", group, "CountJoints"},
+                  log);
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(test::eventually(
+      [&] { return slurp(log).find("waiting for its components") != std::string::npos; }, 20s))
+      << slurp(log);
+  std::this_thread::sleep_for(300ms);
+  auto sent = std::chrono::steady_clock::now();
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_TRUE(test::eventually([&] { return waitpid(pid, &status, WNOHANG) == pid; }, 10s))
+      << slurp(log);
+  auto took = std::chrono::steady_clock::now() - sent;
+  EXPECT_LT(took, 1s) << "the goal is 100 ms";
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3) << slurp(log);
+  EXPECT_THAT(slurp(log), HasSubstr("scc run: stopped by SIGINT while waiting for the components "
+                                    "of group 'IceComponentGroup': "));
+  EXPECT_THAT(slurp(log), HasSubstr("; no state ran"));
 }
 
 // Without the component, scc run gives up after --component-timeout-ms, naming it.

@@ -52,12 +52,36 @@ std::string describeStatus(int status) {
 }
 }  // namespace
 
+namespace {
+// The launchers alive in this process, for killEveryOfferer().
+std::mutex gLaunchersMutex;
+std::vector<OffererLauncher*> gLaunchers;
+}  // namespace
+
 OffererLauncher::OffererLauncher(std::shared_ptr<Ice::Communicator> communicator,
                                  LocalLocator& locator, std::vector<std::string> command)
-    : communicator_(std::move(communicator)), locator_(locator), command_(std::move(command)) {}
+    : communicator_(std::move(communicator)), locator_(locator), command_(std::move(command)) {
+  std::lock_guard lock(gLaunchersMutex);
+  gLaunchers.push_back(this);
+}
 
 OffererLauncher::~OffererLauncher() {
+  {
+    std::lock_guard lock(gLaunchersMutex);
+    std::erase(gLaunchers, this);
+  }
   stopAll();
+}
+
+void OffererLauncher::killEveryOfferer() {
+  std::lock_guard lock(gLaunchersMutex);
+  for (OffererLauncher* launcher : gLaunchers) {
+    std::lock_guard children(launcher->mutex_);
+    for (const auto& c : launcher->children_) {
+      if (c->pid > 0) kill(-c->pid, SIGKILL);
+      if (c->processGroup > 0 && c->processGroup != c->pid) kill(-c->processGroup, SIGKILL);
+    }
+  }
 }
 
 pid_t OffererLauncher::spawn(const std::string& group, std::string& error) {

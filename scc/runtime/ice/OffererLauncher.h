@@ -46,6 +46,9 @@ class OffererLauncher {
   [[nodiscard]] std::vector<pid_t> pids() const;
   // The process that offers `group` now (-1 while it is being restarted, or unknown).
   [[nodiscard]] pid_t pidOf(const std::string& group) const;
+  // SIGKILL to the process group of every offerer of every launcher in this process: for a
+  // process about to _exit() before any state ran (a signal while the offerers start).
+  static void killEveryOfferer();
 
  private:
   struct Child {
