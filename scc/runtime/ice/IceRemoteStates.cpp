@@ -112,11 +112,21 @@ std::shared_ptr<RemoteStateOffererPrx> IceRemoteStates::proxyFor(const std::stri
 std::uint64_t IceRemoteStates::enter(const std::string& group, const std::string& state,
                                      const Parameters& inputs, Done done) {
   std::uint64_t handle = 0;
+  Params encoded = encodeParams(inputs);
+  auto tooLarge = overMessageLimit(encoded, *communicator_,
+                                   "the inputs of state '" + group + "::" + state + "'");
   {
     std::lock_guard lock(mutex_);
     handle = ++next_;
-    visits_.emplace(handle, Visit{group, state, encodeParams(inputs), std::move(done), nullptr,
+    visits_.emplace(handle, Visit{group, state, std::move(encoded), std::move(done), nullptr,
                                   std::chrono::steady_clock::now() + reconnectTimeout_});
+  }
+  if (tooLarge) {
+    // Not from inside enter(): the caller is still entering the state.
+    retries_.schedule(std::chrono::milliseconds(0), guarded([this, handle, why = *tooLarge] {
+                        end(handle, "Failure", {}, why);
+                      }));
+    return handle;
   }
   attempt(handle);
   return handle;

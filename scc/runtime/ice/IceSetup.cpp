@@ -15,6 +15,10 @@ Ice::InitializationData defaults(const std::string& locator) {
   init.properties->setProperty("Ice.ThreadPool.Client.SizeMax", "8");
   init.properties->setProperty("Ice.ThreadPool.Server.SizeMax", "16");
   init.properties->setProperty("Ice.Warn.Connections", "0");
+  // Parameters are values a robot program passes around (point clouds, trajectories, images as
+  // lists): Ice's default of 1 MiB per message is too small for them. 256 MiB, the same in
+  // scc run and every offerer, so that what works in one process works over processes.
+  init.properties->setProperty("Ice.MessageSizeMax", "262144");
   if (!locator.empty()) init.properties->setProperty("Ice.Default.Locator", locator);
   return init;
 }

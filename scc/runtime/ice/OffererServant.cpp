@@ -27,12 +27,18 @@ void OffererServant::enter(long long visit, std::string state, Params inputs,
   }
   std::string error;
   runtime::RemoteStates::Parameters values = decodeParams(inputs, error);
-  auto done = [this, con, visit, reply](const std::string& event,
-                                        runtime::RemoteStates::Parameters outputs,
-                                        const std::string& reason) {
+  auto communicator = current.adapter->getCommunicator();
+  auto done = [this, con, visit, reply, communicator, state](
+                  const std::string& event, runtime::RemoteStates::Parameters outputs,
+                  const std::string& reason) {
     visitEnded(con, visit);
-    reply->finishedAsync(visit, event, encodeParams(outputs), reason, nullptr,
-                         [](std::exception_ptr) {});
+    Params encoded = encodeParams(outputs);
+    if (auto tooLarge = overMessageLimit(encoded, *communicator,
+                                         "the outputs of state '" + group_ + "::" + state + "'")) {
+      reply->finishedAsync(visit, "Failure", {}, *tooLarge, nullptr, [](std::exception_ptr) {});
+      return;
+    }
+    reply->finishedAsync(visit, event, encoded, reason, nullptr, [](std::exception_ptr) {});
   };
   if (!error.empty()) {
     done("Failure", {}, "state '" + group_ + "::" + state + "': bad input: " + error);

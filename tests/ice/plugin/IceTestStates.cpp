@@ -30,6 +30,17 @@ class Echo : public UserState {
   }
 };
 
+// Gives its (large) input back with its length: parameters of any size cross the wire.
+class Measure : public UserState {
+ public:
+  void onEnter() override {
+    auto blob = getInput<std::string>("blob");
+    setOutput("length", static_cast<int>(blob.size()));
+    setOutput("echo", blob);
+    sendEvent("Done");
+  }
+};
+
 // Never ends by itself; <marker>.entered when entered, <marker>.broken when broken.
 class Hold : public UserState {
  public:
@@ -156,6 +167,7 @@ class TimedWait : public scc::runtime::UserState {
 
 SCC_STATECHART_PLUGIN(registry) {
   registry.add<IceRemoteGroup::Echo>("IceRemoteGroup", "Echo");
+  registry.add<IceRemoteGroup::Measure>("IceRemoteGroup", "Measure");
   registry.add<IceRemoteGroup::Hold>("IceRemoteGroup", "Hold");
   registry.add<IceComponentGroup::CountJoints>("IceComponentGroup", "CountJoints");
   registry.add<IceSimHandGroup::OpenCloseAndRead>("IceSimHandGroup", "OpenCloseAndRead");
