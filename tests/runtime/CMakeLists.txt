@@ -1,6 +1,7 @@
 # Runtime tests: the executor on real-looking charts (data/) with user classes defined in the
-# tests. The same tests run under ThreadSanitizer (label tsan) and AddressSanitizer (label
-# asan); those builds compile the runtime into the test binary with instrumentation.
+# tests. The same tests run under ThreadSanitizer (label tsan), AddressSanitizer (label asan)
+# and UndefinedBehaviorSanitizer (label ubsan); those builds compile the runtime into the test
+# binary with instrumentation.
 set(runtime_test_sources ConcurrencyTest.cpp ConditionsTest.cpp EventOrderTest.cpp HeldLevelTest.cpp LevelMutexTest.cpp LifecycleTest.cpp MappingTest.cpp PhaseTest.cpp PlainLeavesTest.cpp RemoteStatesTest.cpp)
 set(runtime_test_defs SCC_RUNTIME_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                       SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -14,11 +15,13 @@ gtest_discover_tests(scc_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ru
 
 get_target_property(runtime_sources scc_runtime SOURCES)
 list(TRANSFORM runtime_sources PREPEND ${PROJECT_SOURCE_DIR}/scc/runtime/)
-foreach(san IN ITEMS thread address)
+foreach(san IN ITEMS thread address undefined)
   if(san STREQUAL "thread")
     set(label tsan)
-  else()
+  elseif(san STREQUAL "address")
     set(label asan)
+  else()
+    set(label ubsan)
   endif()
   set(t scc_runtime_tests_${label})
   add_executable(${t} ${runtime_test_sources} ${runtime_sources})
@@ -26,12 +29,13 @@ foreach(san IN ITEMS thread address)
                                      ${CMAKE_DL_LIBS} GTest::gtest_main)
   target_compile_definitions(${t} PRIVATE ${runtime_test_defs} SCC_BUILD_PLUGIN_DIR="${SCC_BUILD_PLUGIN_DIR}"
                                                      SCC_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_LIBDIR}/scc/plugins")
-  target_compile_options(${t} PRIVATE -fsanitize=${san} -fno-omit-frame-pointer -O1 -g)
-  target_link_options(${t} PRIVATE -fsanitize=${san})
+  # UBSan would only print and go on; -fno-sanitize-recover makes a finding fail the test.
+  target_compile_options(${t} PRIVATE -fsanitize=${san} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g)
+  target_link_options(${t} PRIVATE -fsanitize=${san} -fno-sanitize-recover=all)
   scc_warnings(${t})
   add_test(NAME runtime.${label} COMMAND ${t})
   set_tests_properties(runtime.${label} PROPERTIES LABELS ${label} TIMEOUT 600
-                       ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1;ASAN_OPTIONS=detect_leaks=1")
+                       ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1;ASAN_OPTIONS=detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1")
 endforeach()
 
 # The level lock without membarrier(2) (a kernel or seccomp filter that refuses it): unlock()
