@@ -27,6 +27,7 @@
 #include "scc/runtime/ice/IceRemoteStates.h"
 #include "scc/runtime/ice/IceSetup.h"
 #include "scc/runtime/ice/OffererServant.h"
+#include "scc/runtime/ice/RunSecret.h"
 
 namespace {
 
@@ -198,7 +199,7 @@ int serve(int argc, char** argv, const sigset_t& signals) {
   std::shared_ptr<Ice::ObjectAdapter> adapter;
   try {
     adapter = communicator->createObjectAdapter("Offerer");
-    adapter->add(servant, Ice::stringToIdentity(wire::offererName(o.group)));
+    adapter->add(wire::secretChecked(servant), Ice::stringToIdentity(wire::offererName(o.group)));
     // The observers' process (scc run --sim-offerers) takes our states' conditions.
     conditions = std::make_unique<wire::RemoteConditionService>(communicator, adapter);
     runner.setConditionService(conditions.get());

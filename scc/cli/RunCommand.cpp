@@ -31,6 +31,7 @@
 #include "scc/runtime/ice/IceComponents.h"
 #include "scc/runtime/ice/IceConditions.h"
 #include "scc/runtime/ice/LocalLocator.h"
+#include "scc/runtime/ice/RunSecret.h"
 #include "scc/support/Text.h"
 
 namespace scc::cli {
@@ -152,6 +153,15 @@ std::vector<runtime::GroupRuntime> groupRuntimes(const resolve::Workspace& works
 }  // namespace
 
 int runRun(const RunOptions& options) {
+  // The offerers and components this run starts answer only its own processes (RunSecret.h);
+  // deployed offerers are reached as the deployment allows. Before any thread exists (setenv).
+  if (!deployedOptions(options) && wire::runSecret().empty()) {
+    std::string why;
+    if (!wire::createRunSecret(why)) {
+      std::cerr << "scc run: cannot make the run's secret: " << why << '\n';
+      return kExitInternal;
+    }
+  }
   // Every phase answers SIGINT, SIGTERM, SIGHUP and SIGQUIT (RunSignals.h). Constructed
   // first, before any thread exists, so that every later thread inherits the blocked signals.
   RunSignals signals;

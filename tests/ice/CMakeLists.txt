@@ -16,6 +16,7 @@ set_target_properties(PlanningSkillsGroupPlugin PROPERTIES LIBRARY_OUTPUT_DIRECT
 scc_warnings(PlanningSkillsGroupPlugin)
 
 add_executable(scc_ice_tests CrashRecoveryTest.cpp RemoteEventsTest.cpp ComponentDependencyTest.cpp LargeParamsTest.cpp
+                             AccessControlTest.cpp
                              IceConditionsTest.cpp)
 target_link_libraries(scc_ice_tests PRIVATE scc_runtime_ice scc_check GTest::gtest_main GTest::gmock)
 target_compile_definitions(scc_ice_tests PRIVATE SCC_ICE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -1,4 +1,5 @@
 #include "scc/runtime/ice/ComponentServer.h"
+#include "scc/runtime/ice/RunSecret.h"
 
 #include "scc/resolve/ProxyCatalog.h"
 #include "scc/runtime/ice/ComponentKinds.h"
@@ -16,7 +17,8 @@ ComponentServer::ComponentServer(const std::shared_ptr<Ice::Communicator>& commu
     if (kind == nullptr) continue;
     std::shared_ptr<void> component = local.find(key, kind->type);
     if (!component) continue;
-    proxies_.push_back(adapter_->add(kind->servant(component), Ice::stringToIdentity(identity)));
+    proxies_.push_back(
+        adapter_->add(secretChecked(kind->servant(component)), Ice::stringToIdentity(identity)));
     served_.push_back(identity + " (" + std::string(kind->component) + ")");
   }
   adapter_->activate();
@@ -24,7 +26,7 @@ ComponentServer::ComponentServer(const std::shared_ptr<Ice::Communicator>& commu
 
 void ComponentServer::add(const std::shared_ptr<Ice::Object>& servant, const std::string& identity,
                           const std::string& what) {
-  proxies_.push_back(adapter_->add(servant, Ice::stringToIdentity(identity)));
+  proxies_.push_back(adapter_->add(secretChecked(servant), Ice::stringToIdentity(identity)));
   served_.push_back(identity + " (" + what + ")");
 }
 

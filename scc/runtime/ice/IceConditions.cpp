@@ -1,4 +1,5 @@
 #include "scc/runtime/ice/IceConditions.h"
+#include "scc/runtime/ice/RunSecret.h"
 
 #include <atomic>
 
@@ -87,7 +88,7 @@ RemoteConditionService::RemoteConditionService(std::shared_ptr<Ice::Communicator
       adapter_(std::move(adapter)) {
   listenerId_ = Ice::stringToIdentity(Ice::generateUUID());
   listener_ = Ice::uncheckedCast<ConditionListenerPrx>(
-      adapter_->add(std::make_shared<ListenerServant>(*this), listenerId_));
+      adapter_->add(secretChecked(std::make_shared<ListenerServant>(*this)), listenerId_));
 }
 
 std::shared_ptr<ConditionHandlerPrx> RemoteConditionService::handler(std::string& error) {

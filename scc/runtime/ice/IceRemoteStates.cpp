@@ -1,4 +1,5 @@
 #include "scc/runtime/ice/IceRemoteStates.h"
+#include "scc/runtime/ice/RunSecret.h"
 
 #include "scc/runtime/ice/IceSetup.h"
 #include "scc/runtime/ice/IceValues.h"
@@ -63,7 +64,7 @@ IceRemoteStates::IceRemoteStates(std::shared_ptr<Ice::Communicator> communicator
   adapter_ =
       communicator_->createObjectAdapter("");  // no endpoints: reached over our own connections
   callback_ = Ice::uncheckedCast<VisitCallbackPrx>(
-      adapter_->addWithUUID(std::make_shared<CallbackServant>(*this, life_)));
+      adapter_->addWithUUID(secretChecked(std::make_shared<CallbackServant>(*this, life_))));
   adapter_->activate();
 }
 

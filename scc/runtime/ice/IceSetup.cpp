@@ -1,5 +1,7 @@
 #include "scc/runtime/ice/IceSetup.h"
 
+#include "scc/runtime/ice/RunSecret.h"
+
 namespace scc::wire {
 
 namespace {
@@ -20,7 +22,15 @@ Ice::InitializationData defaults(const std::string& locator) {
   // scc run and every offerer, so that what works in one process works over processes.
   init.properties->setProperty("Ice.MessageSizeMax", "262144");
   if (!locator.empty()) init.properties->setProperty("Ice.Default.Locator", locator);
+  if (!runSecret().empty()) init.properties->setProperty("Ice.ImplicitContext", "Shared");
   return init;
+}
+
+// Every request of this process carries the run's secret (RunSecret.h).
+std::shared_ptr<Ice::Communicator> withSecret(std::shared_ptr<Ice::Communicator> communicator) {
+  std::string secret = runSecret();
+  if (!secret.empty()) communicator->getImplicitContext()->put(kRunSecretContextKey, secret);
+  return communicator;
 }
 }  // namespace
 
@@ -28,11 +38,11 @@ std::shared_ptr<Ice::Communicator> makeCommunicator(int& argc, char** argv,
                                                     const std::string& locator) {
   Ice::InitializationData init = defaults(locator);
   init.properties = Ice::createProperties(argc, argv, init.properties);
-  return Ice::initialize(argc, argv, init);
+  return withSecret(Ice::initialize(argc, argv, init));
 }
 
 std::shared_ptr<Ice::Communicator> makeCommunicator(const std::string& locator) {
-  return Ice::initialize(defaults(locator));
+  return withSecret(Ice::initialize(defaults(locator)));
 }
 
 std::shared_ptr<Ice::Communicator> makeCommunicator(const std::string& configFile,
@@ -40,7 +50,7 @@ std::shared_ptr<Ice::Communicator> makeCommunicator(const std::string& configFil
   Ice::InitializationData init = defaults({});
   if (!configFile.empty()) init.properties->load(configFile);
   if (!locator.empty()) init.properties->setProperty("Ice.Default.Locator", locator);
-  return Ice::initialize(init);
+  return withSecret(Ice::initialize(init));
 }
 
 std::string offererName(const std::string& group) {

@@ -1,4 +1,5 @@
 #include "scc/runtime/ice/LocalLocator.h"
+#include "scc/runtime/ice/RunSecret.h"
 
 #include <Ice/Locator.h>
 
@@ -118,11 +119,12 @@ LocalLocator::LocalLocator(std::shared_ptr<Ice::Communicator> communicator,
                            const std::string& endpoints)
     : table_(std::make_shared<Table>()) {
   adapter_ = communicator->createObjectAdapterWithEndpoints("SccLocator", endpoints);
-  auto registry = Ice::uncheckedCast<Ice::LocatorRegistryPrx>(adapter_->add(
-      std::make_shared<RegistryServant>(table_), Ice::stringToIdentity("SccLocator/Registry")));
-  auto locator = adapter_->add(std::make_shared<LocatorServant>(table_, registry),
+  auto registry = Ice::uncheckedCast<Ice::LocatorRegistryPrx>(
+      adapter_->add(secretChecked(std::make_shared<RegistryServant>(table_)),
+                    Ice::stringToIdentity("SccLocator/Registry")));
+  auto locator = adapter_->add(secretChecked(std::make_shared<LocatorServant>(table_, registry)),
                                Ice::stringToIdentity("SccLocator/Locator"));
-  auto objects = adapter_->add(std::make_shared<ObjectsServant>(table_),
+  auto objects = adapter_->add(secretChecked(std::make_shared<ObjectsServant>(table_)),
                                Ice::stringToIdentity("SccLocator/Objects"));
   adapter_->activate();
   // The published endpoints carry the port the system chose for "-p 0".
