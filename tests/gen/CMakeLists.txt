@@ -42,3 +42,6 @@ add_test(NAME gen.install-and-build-out-of-tree
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install-and-build.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_CURRENT_SOURCE_DIR}/outoftree)
 set_tests_properties(gen.install-and-build-out-of-tree PROPERTIES LABELS "gen;install" TIMEOUT 900)
+
+# User code written the ArmarX way, built with scc_add_statechart_group (tests/cli/run/armarx-style-*).
+add_subdirectory(armarxstyle/ArmarxStyle/source/ArmarxStyle/statecharts/ArmarxStyleGroup)
