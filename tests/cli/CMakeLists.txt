@@ -31,3 +31,7 @@ add_test(NAME cli.run.pre-chart-signals
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/pre-chart-signals.py $<TARGET_FILE:scc>
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(cli.run.pre-chart-signals PROPERTIES LABELS cli TIMEOUT 120)
+
+# Every rule of Rules.def has a man page entry and a golden test.
+add_test(NAME cli.rule-catalogue COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/rule-catalogue.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.rule-catalogue PROPERTIES LABELS cli TIMEOUT 60)
