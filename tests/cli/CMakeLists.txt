@@ -35,3 +35,7 @@ set_tests_properties(cli.run.pre-chart-signals PROPERTIES LABELS cli TIMEOUT 120
 # Every rule of Rules.def has a man page entry and a golden test.
 add_test(NAME cli.rule-catalogue COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/rule-catalogue.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.rule-catalogue PROPERTIES LABELS cli TIMEOUT 60)
+
+# The layering of ARCHITECTURE.md: no #include edge a layer may not have.
+add_test(NAME cli.include-edges COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/include-edges.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.include-edges PROPERTIES LABELS cli TIMEOUT 60)
