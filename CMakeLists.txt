@@ -80,7 +80,7 @@ install(DIRECTORY man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man5 FILES_MATCHING P
 set(SCC_PUBLIC_HEADERS
     scc/model/ConditionExpression.h scc/model/Conversion.h scc/model/Type.h scc/model/Value.h
     scc/support/Expected.h
-    scc/runtime/Condition.h scc/runtime/Event.h scc/runtime/GeneratedAccess.h scc/runtime/GeneratedState.h
+    scc/runtime/Condition.h scc/runtime/Event.h scc/runtime/EventTypes.h scc/runtime/GeneratedAccess.h scc/runtime/GeneratedState.h
     scc/runtime/Plugin.h scc/runtime/Program.h scc/runtime/StateRegistry.h scc/runtime/StatechartClock.h
     scc/runtime/StatechartContext.h scc/runtime/Types.h scc/runtime/UserState.h
     scc/runtime/components/ForceTorqueObserver.h scc/runtime/components/HandUnit.h

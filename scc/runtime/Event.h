@@ -8,13 +8,12 @@
 #include <utility>
 #include <vector>
 
+#include "scc/runtime/EventTypes.h"
 #include "scc/runtime/Program.h"
 
 namespace scc::runtime {
 
 class Instance;
-
-using EventParameters = std::vector<std::pair<std::string, Value>>;
 
 // What few events carry: parameters, and why for a Failure. Behind one pointer, so that the
 // common event (none of either) is four words to build, move and destroy.

@@ -5,6 +5,7 @@
 
 #include "scc/runtime/Dispatch.h"
 #include "scc/runtime/Instance.h"
+#include "scc/runtime/Statechart.h"
 
 namespace scc::runtime {
 
@@ -46,6 +47,22 @@ struct GeneratedAccessor {
     }
     state.write(table, slot, toValue(value));
   }
+
+  static bool isSet(const UserState& state, Table table, std::uint32_t slot) {
+    return state.isSet(table, slot);
+  }
+
+  static EventId eventAt(const UserState& state, std::uint32_t index) {
+    return state.instance_->spec.events.at(index);
+  }
+
+  static void emit(UserState& state, std::uint32_t index) {
+    Event e;
+    e.id = eventAt(state, index);
+    e.source = state.instance_;
+    e.generation = state.currentVisit();
+    state.chart_->post(std::move(e));
+  }
 };
 
 }  // namespace scc::runtime
@@ -71,6 +88,24 @@ void setLocal(UserState& state, std::uint32_t slot, const T& value) {
 template <typename T>
 void setOutput(UserState& state, std::uint32_t slot, const T& value) {
   GeneratedAccessor::write(state, GeneratedAccessor::Table::Output, slot, value);
+}
+
+bool isInputSet(const UserState& state, std::uint32_t slot) {
+  return GeneratedAccessor::isSet(state, GeneratedAccessor::Table::Input, slot);
+}
+bool isLocalSet(const UserState& state, std::uint32_t slot) {
+  return GeneratedAccessor::isSet(state, GeneratedAccessor::Table::Local, slot);
+}
+bool isOutputSet(const UserState& state, std::uint32_t slot) {
+  return GeneratedAccessor::isSet(state, GeneratedAccessor::Table::Output, slot);
+}
+void emit(UserState& state, std::uint32_t event) {
+  GeneratedAccessor::emit(state, event);
+}
+UserState::EventBuilder createEvent(const UserState& state, std::uint32_t event) {
+  UserState::EventBuilder b;
+  b.id = GeneratedAccessor::eventAt(state, event);
+  return b;
 }
 
 // Every single type, and List(T) and Map(T) of each (scc/gen/CppNames.cpp names the same set).

@@ -20,4 +20,11 @@ void setLocal(UserState& state, std::uint32_t slot, const T& value);
 template <typename T>
 void setOutput(UserState& state, std::uint32_t slot, const T& value);
 
+[[nodiscard]] bool isInputSet(const UserState& state, std::uint32_t slot);
+[[nodiscard]] bool isLocalSet(const UserState& state, std::uint32_t slot);
+[[nodiscard]] bool isOutputSet(const UserState& state, std::uint32_t slot);
+// The state's raisable events by their place in its XML (model::State::raisableEvents).
+void emit(UserState& state, std::uint32_t event);
+[[nodiscard]] UserState::EventBuilder createEvent(const UserState& state, std::uint32_t event);
+
 }  // namespace scc::runtime::generated

@@ -16,12 +16,10 @@
 #include "scc/model/Conversion.h"
 #include "scc/model/Type.h"
 #include "scc/model/Value.h"
+#include "scc/runtime/EventTypes.h"
 
 namespace scc::runtime {
 
-using Value = model::Value;
-using EventId = std::uint32_t;
-inline constexpr EventId kFailure = 0;  // interned first in every Program
 inline constexpr std::uint32_t kNone = 0xffffffffU;
 
 struct ParamSpec {

@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "scc/runtime/Program.h"
 #include "scc/runtime/UserState.h"
 
 namespace scc::runtime {

@@ -115,40 +115,6 @@ void UserState::setOutput(std::string_view name, Value value) {
   write(Table::Output, slotOf(Table::Output, name), std::move(value));
 }
 
-std::uint32_t UserState::inputSlot(std::string_view name) const {
-  return slotOf(Table::Input, name);
-}
-std::uint32_t UserState::localSlot(std::string_view name) const {
-  return slotOf(Table::Local, name);
-}
-std::uint32_t UserState::outputSlot(std::string_view name) const {
-  return slotOf(Table::Output, name);
-}
-Value UserState::inputAt(std::uint32_t slot) const {
-  return read(Table::Input, slot);
-}
-Value UserState::localAt(std::uint32_t slot) const {
-  return read(Table::Local, slot);
-}
-Value UserState::outputAt(std::uint32_t slot) const {
-  return read(Table::Output, slot);
-}
-bool UserState::inputSetAt(std::uint32_t slot) const {
-  return isSet(Table::Input, slot);
-}
-bool UserState::localSetAt(std::uint32_t slot) const {
-  return isSet(Table::Local, slot);
-}
-bool UserState::outputSetAt(std::uint32_t slot) const {
-  return isSet(Table::Output, slot);
-}
-void UserState::setLocalAt(std::uint32_t slot, Value value) {
-  write(Table::Local, slot, std::move(value));
-}
-void UserState::setOutputAt(std::uint32_t slot, Value value) {
-  write(Table::Output, slot, std::move(value));
-}
-
 EventId UserState::eventId(std::string_view name) const {
   auto id = chart_->program().findEvent(name);
   if (!id) {
@@ -165,18 +131,6 @@ void UserState::sendEventId(EventId event, EventParameters params) {
   e.source = instance_;
   e.generation = currentVisit();
   e.setParams(std::move(params));
-  chart_->post(std::move(e));
-}
-
-EventId UserState::eventIdAt(std::uint32_t index) const {
-  return instance_->spec.events.at(index);
-}
-
-void UserState::sendEventAt(std::uint32_t index) {
-  Event e;
-  e.id = instance_->spec.events.at(index);
-  e.source = instance_;
-  e.generation = currentVisit();
   chart_->post(std::move(e));
 }
 

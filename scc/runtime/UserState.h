@@ -14,8 +14,7 @@
 #include <string_view>
 
 #include "scc/runtime/Condition.h"
-#include "scc/runtime/Event.h"
-#include "scc/runtime/Program.h"
+#include "scc/runtime/EventTypes.h"
 #include "scc/runtime/Types.h"
 
 namespace scc::runtime {
@@ -103,28 +102,14 @@ class UserState {
   // --- the group's context: configuration properties and components
   [[nodiscard]] StatechartContext& getContext() const;
 
-  // --- slot access for the generated wrappers (slots are looked up once per class)
-  [[nodiscard]] std::uint32_t inputSlot(std::string_view name) const;
-  [[nodiscard]] std::uint32_t localSlot(std::string_view name) const;
-  [[nodiscard]] std::uint32_t outputSlot(std::string_view name) const;
-  [[nodiscard]] EventId eventId(std::string_view name) const;
-  [[nodiscard]] Value inputAt(std::uint32_t slot) const;
-  [[nodiscard]] Value localAt(std::uint32_t slot) const;
-  [[nodiscard]] Value outputAt(std::uint32_t slot) const;
-  [[nodiscard]] bool inputSetAt(std::uint32_t slot) const;
-  [[nodiscard]] bool localSetAt(std::uint32_t slot) const;
-  [[nodiscard]] bool outputSetAt(std::uint32_t slot) const;
-  void setLocalAt(std::uint32_t slot, Value value);
-  void setOutputAt(std::uint32_t slot, Value value);
-  void sendEventId(EventId event, EventParameters params = {});
-  // The state's raisable events by their place in its XML (model::State::raisableEvents).
-  [[nodiscard]] EventId eventIdAt(std::uint32_t index) const;
-  void sendEventAt(std::uint32_t index);
-
  private:
   friend class Statechart;
-  friend struct GeneratedAccessor;  // GeneratedAccess.cpp: typed access in place
+  // The typed access of generated code (GeneratedAccess.h): by slot and event index, which
+  // the class's kSignature ties to the XML, instead of by name.
+  friend struct GeneratedAccessor;
   enum class Table { Input, Local, Output };
+  [[nodiscard]] EventId eventId(std::string_view name) const;
+  void sendEventId(EventId event, EventParameters params = {});
   [[nodiscard]] Value read(Table table, std::uint32_t slot) const;
   [[nodiscard]] bool isSet(Table table, std::uint32_t slot) const;
   void write(Table table, std::uint32_t slot, Value value);
