@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# scc against peer statechart libraries on the same three charts (bench/README.md, "Peers"):
+# scc against peer statechart libraries on the same three charts (bench/HISTORY.md, "Peers"):
 #   1 counter loop    scc: examples/CounterLoop CountTo
 #   2 flat 5 states   scc: bench/peers/charts PeersGroup Flat5
 #   3 three levels    scc: bench/peers/charts PeersGroup Deep3
