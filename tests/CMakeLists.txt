@@ -43,3 +43,12 @@ if(NOT SCC_HAVE_SAMPLES)
   message(STATUS "ArmarX samples not found at ${SCC_SAMPLES_DIR}: ${left_out} tests or test suites over the real samples (CLI, generated code, unit) are "
                  "left out; set -DSCC_SAMPLES_DIR=<folder with MANIFEST.txt> to run them")
 endif()
+
+# A short run of every fuzz target (tests/fuzz/smoke.sh): only where clang 19 is installed. It
+# builds the targets with clang in a folder of its own (both cores: nothing else runs meanwhile).
+find_program(SCC_CLANGXX19 clang++-19)
+if(SCC_CLANGXX19)
+  add_test(NAME fuzz.smoke COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fuzz/smoke.sh ${CMAKE_BINARY_DIR}/fuzz-smoke)
+  set_tests_properties(fuzz.smoke PROPERTIES LABELS fuzz TIMEOUT 1800 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+                       ENVIRONMENT SCC_FUZZ_JOBS=2)
+endif()

@@ -103,6 +103,11 @@ void Workspace::load() {
   std::vector<fs::path> profileFiles;
   for (const fs::path& root : roots_)
     scan(root, groupFiles, profileFiles);
+  for (const auto& [p, text] : memoryFiles_) {
+    if (p.extension() == ".scgxml") groupFiles.push_back(p);
+    if (startsWith(p.filename().string(), "StatechartProfiles-") && p.extension() == ".xml")
+      profileFiles.push_back(p);
+  }
 
   // The same file reached through two roots is one group.
   std::set<fs::path> seen;
@@ -113,7 +118,7 @@ void Workspace::load() {
   };
   for (const fs::path& p : profileFiles) {
     if (!firstTime(p)) continue;
-    if (auto file = io::loadFile(p, sources_, diags_))
+    if (auto file = loadFile(p, diags_, {}, nullptr))
       io::readProfiles(*file, sources_, diags_, profiles_);
   }
   std::vector<fs::path> toLoad;
@@ -233,7 +238,7 @@ void Workspace::loadGroups(const std::vector<fs::path>& files) {
     GroupJob& job = groupJobs[i];
     job.path = files[i];
     recording(job.diags, worker, [&](DiagnosticEngine& d) {
-      if (auto file = io::loadFile(job.path, sources_, d))
+      if (auto file = loadFile(job.path, d, {}, nullptr))
         job.group = io::readGroup(*file, sources_, d);
     });
   });
@@ -246,8 +251,8 @@ void Workspace::loadGroups(const std::vector<fs::path>& files) {
     StateJob& job = stateJobs[i];
     recording(job.diags, worker, [&](DiagnosticEngine& d) {
       // A missing file is reported by the check (SCC1001), with suggestions.
-      job.file = io::loadFile(job.path, sources_, d,
-                              sources_.attributeLoc(job.entry->loc, "filename"), job.missing);
+      job.file =
+          loadFile(job.path, d, sources_.attributeLoc(job.entry->loc, "filename"), &job.missing);
       if (job.file) job.state = io::readState(*job.file, sources_, d);
     });
   });
@@ -367,12 +372,31 @@ void Workspace::findOrphans(model::Group& group, const std::set<std::string>& li
       candidates.push_back(p);
     }
   }
+  for (const auto& [p, text] : memoryFiles_) {
+    if (p.parent_path() == group.dir.lexically_normal() && p.extension() == ".xml" &&
+        !listed.contains(p.filename().string())) {
+      candidates.push_back(p);
+    }
+  }
   std::sort(candidates.begin(), candidates.end());
   for (const fs::path& p : candidates) {
-    auto file = io::loadFile(p, sources_, diags_);
+    auto file = loadFile(p, diags_, {}, nullptr);
     if (file && io::rootElementName(*file, sources_) == "State")
       orphans_.push_back({&group, *file});
   }
+}
+
+std::optional<FileId> Workspace::loadFile(const fs::path& path, DiagnosticEngine& diags,
+                                          SourceLoc from, bool* missing) const {
+  if (!memoryFiles_.empty()) {
+    auto it = memoryFiles_.find(path.lexically_normal());
+    if (it != memoryFiles_.end()) {
+      if (missing != nullptr) *missing = false;
+      return sources_.addFile(path.string(), it->second);
+    }
+  }
+  return missing != nullptr ? io::loadFile(path, sources_, diags, from, *missing)
+                            : io::loadFile(path, sources_, diags, from);
 }
 
 const model::Group* Workspace::findGroup(std::string_view name) const {

@@ -50,6 +50,12 @@ class Workspace {
   // loadThreads() threads; the result, including the order of the diagnostics, is the same as
   // reading them one after the other.
   void load();
+  // A file load() reads from memory instead of the disk, as if it were at `path` (a group file
+  // or a profiles file the scan finds, a state file a group lists, an unlisted file beside a
+  // group file). For the fuzz targets (tests/fuzz), which cannot write a package per input.
+  void addMemoryFile(const std::filesystem::path& path, std::string contents) {
+    memoryFiles_.insert_or_assign(path.lexically_normal(), std::move(contents));
+  }
   // Threads for load(): 0 (the default) = one per core, at most 8; 1 = the calling thread only.
   void setLoadThreads(unsigned threads) { loadThreads_ = threads; }
   [[nodiscard]] unsigned loadThreads() const;
@@ -100,6 +106,9 @@ class Workspace {
   void planStates(GroupJob& job, std::vector<StateJob>& stateJobs);
   void commitGroup(GroupJob& job, std::vector<StateJob>& stateJobs);
   void findOrphans(model::Group& group, const std::set<std::string>& listed);
+  // io::loadFile, or the memory file at `path` when there is one.
+  std::optional<FileId> loadFile(const std::filesystem::path& path, DiagnosticEngine& diags,
+                                 SourceLoc from, bool* missing) const;
 
   SourceManager& sources_;
   DiagnosticEngine& diags_;
@@ -114,6 +123,7 @@ class Workspace {
   std::vector<OrphanFile> orphans_;
   model::ProfileTree profiles_;
   unsigned loadThreads_ = 0;
+  std::map<std::filesystem::path, std::string> memoryFiles_;
 };
 
 }  // namespace scc::resolve

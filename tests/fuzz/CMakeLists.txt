@@ -38,25 +38,56 @@ add_custom_command(
   DEPENDS ${schema_files} ${SCC_SCHEMA_DIR}/Embed.cmake
   COMMENT "Embedding the XSD schemas (fuzz build)")
 
+# AddressSanitizer and UndefinedBehaviorSanitizer, undefined behaviour aborting (so that libFuzzer
+# keeps the input); SCC_FUZZ_SANITIZE=address alone runs a little faster.
+set(SCC_FUZZ_SANITIZE "address,undefined" CACHE STRING "Sanitizers of the fuzz targets")
+set(fuzz_flags -fsanitize=${SCC_FUZZ_SANITIZE} -fno-omit-frame-pointer)
+if(SCC_FUZZ_SANITIZE MATCHES "undefined")
+  list(APPEND fuzz_flags -fno-sanitize-recover=undefined)
+endif()
+
 add_library(scc_fuzz_core OBJECT ${fuzz_scc_sources} ${embedded})
 target_include_directories(scc_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scc_fuzz_core PUBLIC LibXml2::LibXml2 nlohmann_json::nlohmann_json)
 target_compile_definitions(scc_fuzz_core PRIVATE SCC_SOURCE_PACKAGES_DIR="${SCC_SOURCE_PACKAGES_DIR}")
-target_compile_options(scc_fuzz_core PRIVATE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+target_compile_options(scc_fuzz_core PRIVATE -fsanitize=fuzzer-no-link ${fuzz_flags})
 scc_warnings(scc_fuzz_core)
 # libstdc++ 12's own std::stable_sort calls the deprecated std::get_temporary_buffer; clang 19
 # reports that at the caller's instantiation, so the warning is about the header, not scc.
 target_compile_options(scc_fuzz_core PRIVATE -Wno-deprecated-declarations)
 
 function(scc_fuzz_target name)
-  add_executable(${name} ${name}.cpp)
+  add_executable(${name} ${name}.cpp SanitizerOptions.cpp)
   # Linking the object library links its objects.
   target_link_libraries(${name} PRIVATE scc_fuzz_core)
   target_compile_definitions(${name} PRIVATE SCC_VERSION="${PROJECT_VERSION}")
-  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${fuzz_flags})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer ${fuzz_flags})
   scc_warnings(${name})
 endfunction()
 
 scc_fuzz_target(fuzz_read_validate)
 scc_fuzz_target(fuzz_values)
+scc_fuzz_target(fuzz_conditions)
+scc_fuzz_target(fuzz_profiles)
+
+# The offerer's side of the wire: the Slice code of RemoteStateOfferer.ice, generated here too,
+# and scc's decoding of the parameters (IceValues.cpp), against the system's Ice library.
+find_package(Ice 3.7 REQUIRED COMPONENTS Ice++11)
+set(fuzz_slice_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/scc/runtime/ice)
+set(fuzz_slice_cpp ${fuzz_slice_dir}/RemoteStateOfferer.cpp)
+add_custom_command(
+  OUTPUT ${fuzz_slice_dir}/RemoteStateOfferer.h ${fuzz_slice_cpp}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${fuzz_slice_dir}
+  COMMAND ${Ice_SLICE2CPP_EXECUTABLE} -I${Ice_SLICE_DIR} -I${PROJECT_SOURCE_DIR} --include-dir
+          scc/runtime/ice --output-dir ${fuzz_slice_dir}
+          ${PROJECT_SOURCE_DIR}/scc/runtime/ice/RemoteStateOfferer.ice
+  DEPENDS ${PROJECT_SOURCE_DIR}/scc/runtime/ice/RemoteStateOfferer.ice
+  COMMENT "slice2cpp RemoteStateOfferer.ice (fuzz build)")
+set_source_files_properties(${fuzz_slice_cpp} PROPERTIES COMPILE_OPTIONS "-w")
+scc_fuzz_target(fuzz_ice_params)
+target_sources(fuzz_ice_params PRIVATE ${fuzz_slice_cpp}
+                                       ${PROJECT_SOURCE_DIR}/scc/runtime/ice/IceValues.cpp)
+target_include_directories(fuzz_ice_params SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(fuzz_ice_params PRIVATE ICE_CPP11_MAPPING)
+target_link_libraries(fuzz_ice_params PRIVATE Ice::Ice++11)

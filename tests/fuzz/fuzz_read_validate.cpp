@@ -8,32 +8,29 @@
 //   anything else: the whole input is a state file (so raw files and garbage work as seeds)
 // A bundle holds several files, each "\x01<name>\n<contents>", for example a whole sample
 // group; files named StatechartProfiles-*.xml go to the package's data folder, the rest into
-// the group's folder.
+// the group's folder. A bundle without a group file gets one that lists its state files.
 //
-// Every input is read twice. In memory, with the readers called directly, where the results are
-// checked for properties that must always hold (a value the codec accepts reads back the same
-// after encoding, and the validator's fast path never accepts what the codec refuses; parsed
-// conditions are well-formed trees; scc format's output is canonical and reads back). And on
-// disk as a workspace, because that is how the semantic rules see files: the single file is
-// placed into a fixed package with a group, a sibling state and a parent state that uses it as
-// a substate, and the whole package is validated, with the options (--profile, the checks of
-// scc generate) picked by the input's last byte. Both passes check that every diagnostic points
-// into its file; the workspace's are printed as text, JSON and SARIF, and the JSON must parse.
-#include <unistd.h>
-
+// Everything happens in memory (Workspace::addMemoryFile; nothing is written to disk, ~70 times
+// faster than writing a package per input). A single file is placed into a fixed package with
+// a group, a sibling state and a parent state that uses it as a substate (a state file is read
+// on its own first, to name it and to fit the parent to its parameters), and the whole package
+// is validated, with the options (--profile, the checks of scc generate, the diagnostic
+// formats, scc format's check) picked by the input's last byte. Then properties that must
+// always hold are checked on what was read: a value the codec accepts reads back the same after
+// encoding, and the validator's fast path never accepts what the codec refuses; parsed
+// conditions are well-formed trees; the writers take every model the readers build; every
+// diagnostic points into its file; scc format's output is canonical and reads back.
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "FuzzChecks.h"
+#include "FuzzDiagnostics.h"
 #include "scc/check/Validator.h"
 #include "scc/io/Canonical.h"
 #include "scc/io/ValueCodec.h"
@@ -41,7 +38,6 @@
 #include "scc/io/XmlWriter.h"
 #include "scc/model/ConditionExpression.h"
 #include "scc/resolve/Workspace.h"
-#include "scc/support/DiagnosticPrinter.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -49,9 +45,11 @@ namespace fs = std::filesystem;
 using scc::fuzz::violated;
 
 // ---------------------------------------------------------------------------------------------
-// The package on disk, created once and reused by every input (only its files change):
-//   <tmp>/P/source/P/statecharts/G/   the group file and its state files
-//   <tmp>/P/data/P/                   StatechartProfiles-P.xml
+// The package, in memory only (the paths do not exist on disk):
+//   /scc-fuzz/P/source/P/statecharts/G/   the group file and its state files
+//   /scc-fuzz/P/data/P/                   StatechartProfiles-P.xml
+const fs::path kGroupDir = "/scc-fuzz/P/source/P/statecharts/G";
+const fs::path kDataDir = "/scc-fuzz/P/data/P";
 
 // Child's uuid is 5CC0F022-0000-4000-8000-0000000000C1 and Parent's ...C2 (both in the
 // dictionary, so that fuzzed states refer to them).
@@ -96,52 +94,6 @@ constexpr std::string_view kChild = R"x(<?xml version="1.0" encoding="utf-8"?>
 	<Timeout event="Timeout" ms="1000"/>
 </State>
 )x";
-
-struct Folder {
-  fs::path root;     // the temp folder
-  fs::path package;  // <root>/P, the search root
-  fs::path group;    // the group's folder
-  fs::path data;     // the profiles' folder
-};
-
-const Folder& folder() {
-  static const Folder f = [] {
-    // A RAM-backed folder when there is one: every input writes a few files.
-    std::error_code ec;
-    std::string base = std::getenv("SCC_FUZZ_TMPDIR") != nullptr ? std::getenv("SCC_FUZZ_TMPDIR")
-                       : fs::is_directory("/dev/shm", ec) && access("/dev/shm", W_OK) == 0
-                           ? "/dev/shm"
-                           : fs::temp_directory_path().string();
-    std::string pattern = base + "/scc-fuzz-XXXXXX";
-    if (mkdtemp(pattern.data()) == nullptr) violated("cannot create a temp folder", pattern);
-    Folder made;
-    made.root = pattern;
-    made.package = made.root / "P";
-    made.group = made.package / "source" / "P" / "statecharts" / "G";
-    made.data = made.package / "data" / "P";
-    fs::create_directories(made.group);
-    fs::create_directories(made.data);
-    std::atexit([] {
-      std::error_code ignored;
-      fs::remove_all(folder().root, ignored);
-    });
-    return made;
-  }();
-  return f;
-}
-
-void writeFile(const fs::path& path, std::string_view contents) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-  if (!out) violated("cannot write a temp file", path.string());
-}
-
-// Empties a folder without removing it.
-void clearFolder(const fs::path& dir) {
-  std::error_code ec;
-  for (const auto& item : fs::directory_iterator(dir, ec))
-    fs::remove_all(item.path(), ec);
-}
 
 std::string xmlEscape(std::string_view text) {
   std::string out;
@@ -273,47 +225,6 @@ std::string parentFile(const scc::model::State* sub) {
 // ---------------------------------------------------------------------------------------------
 // The in-memory pass.
 
-// A diagnostic points into its file: a line that exists, a column on that line (or just past
-// its end, as for a file that ends early).
-void checkLocation(const scc::SourceManager& sources, scc::SourceLoc loc,
-                   const std::string& message) {
-  if (!loc.valid() || !loc.hasLine()) return;
-  if (loc.file >= sources.fileCount())
-    violated("a diagnostic names a file that was never added", message);
-  scc::SourceLoc end = sources.locationOf(loc.file, sources.contents(loc.file).size());
-  if (loc.line > end.line) {
-    violated("a diagnostic points past the last line of its file",
-             sources.path(loc.file) + ":" + std::to_string(loc.line) + ": " + message);
-  }
-  if (loc.column > sources.lineText(loc.file, loc.line).size() + 2) {
-    violated("a diagnostic points past the end of its line",
-             sources.path(loc.file) + ":" + std::to_string(loc.line) + ":" +
-                 std::to_string(loc.column) + ": " + message);
-  }
-}
-
-void printAll(const scc::DiagnosticEngine& diags) {
-  for (const scc::Diagnostic& d : diags.all()) {
-    checkLocation(diags.sources(), d.loc, d.message);
-    for (const scc::DiagnosticNote& n : d.notes)
-      checkLocation(diags.sources(), n.loc, n.message);
-  }
-  std::ostringstream text;
-  scc::TextOptions options;
-  scc::printText(text, diags, options);
-  options.color = true;
-  options.caret = false;
-  scc::printText(text, diags, options);
-  std::ostringstream json;
-  scc::printJson(json, diags);
-  if (!nlohmann::json::accept(json.str()))
-    violated("--diagnostics-format=json printed invalid JSON", json.str());
-  std::ostringstream sarif;
-  scc::printSarif(sarif, diags, SCC_VERSION);
-  if (!nlohmann::json::accept(sarif.str()))
-    violated("--diagnostics-format=sarif printed invalid JSON", sarif.str());
-}
-
 void checkDefaults(const std::vector<scc::model::Parameter>& params) {
   for (const scc::model::Parameter& p : params) {
     scc::model::Type type = p.parsedType();
@@ -323,72 +234,81 @@ void checkDefaults(const std::vector<scc::model::Parameter>& params) {
   }
 }
 
-// The in-memory pass over one file's text; returns the state when it is a readable state file.
-std::shared_ptr<scc::model::State> readInMemory(std::string_view text, std::string_view name) {
+// The model's properties: defaults decode and encode back, conditions are well-formed trees,
+// and the writers take what the readers built.
+void checkState(const scc::model::State& state) {
+  checkDefaults(state.inputs);
+  checkDefaults(state.outputs);
+  checkDefaults(state.locals);
+  for (const scc::model::Condition& c : state.conditions)
+    scc::fuzz::checkCondition(c.expression);
+  (void)state.raisableEvents();
+  (void)scc::io::writeState(state);
+}
+
+void checkModels(const scc::resolve::Workspace& ws) {
+  for (const auto& group : ws.groups()) {
+    (void)scc::io::writeGroup(*group);
+    for (const scc::model::StateEntry& e : group->states) {
+      if (e.state) checkState(*e.state);
+    }
+  }
+  (void)scc::io::writeProfiles(ws.profiles());
+  for (const std::string& p : ws.profiles().names())
+    (void)ws.profiles().lineage(p);
+}
+
+// scc format: what it writes is canonical, and it reads back without errors.
+void checkCanonical(std::string_view text, const std::string& name) {
   scc::SourceManager sources;
   scc::DiagnosticEngine diags(sources);
-  scc::FileId file = sources.addFile(std::string(name), std::string(text));
-  auto root = scc::io::rootElementName(file, sources);
-  std::shared_ptr<scc::model::State> state;
-  if (root == "StatechartGroup") {
-    if (auto group = scc::io::readGroup(file, sources, diags)) (void)scc::io::writeGroup(*group);
-  } else if (root == "Profiles") {
-    scc::model::ProfileTree tree;
-    if (scc::io::readProfiles(file, sources, diags, tree)) {
-      (void)scc::io::writeProfiles(tree);
-      for (const std::string& p : tree.names())
-        (void)tree.lineage(p);
-    }
-  } else {
-    state = scc::io::readState(file, sources, diags);
-    if (state) {
-      checkDefaults(state->inputs);
-      checkDefaults(state->outputs);
-      checkDefaults(state->locals);
-      for (const scc::model::Condition& c : state->conditions)
-        scc::fuzz::checkCondition(c.expression);
-      (void)state->raisableEvents();
-    }
+  scc::FileId file = sources.addFile(name, std::string(text));
+  auto canonical = scc::io::canonicalText(file, sources, diags);
+  scc::fuzz::checkLocations(diags);
+  if (!canonical) return;
+  scc::SourceManager sources2;
+  scc::DiagnosticEngine diags2(sources2);
+  scc::FileId again = sources2.addFile(name, *canonical);
+  auto twice = scc::io::canonicalText(again, sources2, diags2);
+  if (!twice) {
+    std::ostringstream why;
+    scc::printText(why, diags2, scc::TextOptions{});
+    violated("scc format wrote a file it cannot read back", *canonical + "\n" + why.str());
   }
-  // scc format: what it writes is canonical, and it reads back without errors.
-  if (auto canonical = scc::io::canonicalText(file, sources, diags)) {
-    scc::SourceManager sources2;
-    scc::DiagnosticEngine diags2(sources2);
-    scc::FileId again = sources2.addFile(std::string(name), *canonical);
-    auto twice = scc::io::canonicalText(again, sources2, diags2);
-    if (!twice) {
-      std::ostringstream why;
-      scc::printText(why, diags2, scc::TextOptions{});
-      violated("scc format wrote a file it cannot read back", *canonical + "\n" + why.str());
-    }
-    if (*twice != *canonical)
-      violated("scc format is not idempotent", *canonical + "\n----\n" + *twice);
-  }
-  for (const scc::Diagnostic& d : diags.all()) {
-    checkLocation(sources, d.loc, d.message);
-    for (const scc::DiagnosticNote& n : d.notes)
-      checkLocation(sources, n.loc, n.message);
-  }
-  // The workspace pass prints in every format; text is enough here (JSON and SARIF are slow).
-  std::ostringstream printed;
-  scc::printText(printed, diags, scc::TextOptions{});
+  if (*twice != *canonical)
+    violated("scc format is not idempotent", *canonical + "\n----\n" + *twice);
+}
+
+// A state file read on its own, for the package built around it.
+std::shared_ptr<scc::model::State> readStateAlone(std::string_view text) {
+  scc::SourceManager sources;
+  scc::DiagnosticEngine diags(sources);
+  scc::FileId file = sources.addFile("Fuzzed.xml", std::string(text));
+  std::shared_ptr<scc::model::State> state = scc::io::readState(file, sources, diags);
+  scc::fuzz::checkLocations(diags);
   return state;
 }
 
-// ---------------------------------------------------------------------------------------------
-// The workspace pass.
+struct Section {
+  std::string name;
+  std::string_view contents;
+};
 
-// `variant` picks the options, as scc validate --profile and scc generate would use them.
-void validatePackage(unsigned variant) {
-  const Folder& f = folder();
+// The files as a package; `variant` picks the options, as scc validate --profile and scc
+// generate would use them, and the diagnostic formats printed (JSON on half the inputs, SARIF
+// on one in eight).
+void validatePackage(const std::vector<std::pair<fs::path, std::string>>& files, unsigned variant) {
   scc::SourceManager sources;
   scc::DiagnosticEngine diags(sources);
   scc::resolve::Workspace ws(sources, diags);
   // One thread: the fuzzer runs on one core, and a run must not depend on scheduling.
   ws.setLoadThreads(1);
-  ws.addSearchRoot(f.package);
+  for (const auto& [path, contents] : files)
+    ws.addMemoryFile(path, contents);
   ws.load();
-  std::vector<const scc::model::Group*> groups = ws.groupsUnder(f.package);
+  std::vector<const scc::model::Group*> groups;
+  for (const auto& g : ws.groups())
+    groups.push_back(g.get());
   scc::check::ValidateOptions options;
   switch (variant % 4) {
     case 1:
@@ -405,16 +325,19 @@ void validatePackage(unsigned variant) {
   }
   options.generatedCodeOnly = (variant & 4U) != 0;
   scc::check::validate(ws, groups, options);
-  printAll(diags);
+  checkModels(ws);
+  scc::fuzz::checkLocations(diags);
+  scc::fuzz::printAll(diags, (variant & 8U) != 0, (variant & 0x38U) == 0x38U);
+  // Writing each file canonically reads it twice more: on a quarter of the inputs (and every
+  // seed ending in a line break).
+  if ((variant & 0x30U) == 0) {
+    for (const auto& [path, contents] : files)
+      checkCanonical(contents, path.filename().string());
+  }
   // SCC_FUZZ_PRINT=1 shows what scc validate would print, to see what an input reaches.
   static const bool show = std::getenv("SCC_FUZZ_PRINT") != nullptr;
   if (show) scc::printText(std::cerr, diags, scc::TextOptions{});
 }
-
-struct Section {
-  std::string name;
-  std::string_view contents;
-};
 
 std::vector<Section> splitBundle(std::string_view data) {
   std::vector<Section> out;
@@ -436,52 +359,58 @@ std::vector<Section> splitBundle(std::string_view data) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t size) {
-  const Folder& f = folder();
   std::string_view data(reinterpret_cast<const char*>(bytes), size);
   char mode = 'S';
   if (!data.empty() && (data[0] == 'S' || data[0] == 'G' || data[0] == 'P' || data[0] == 'B')) {
     mode = data[0];
     data.remove_prefix(1);
   }
-  clearFolder(f.group);
-  clearFolder(f.data);
+  std::vector<std::pair<fs::path, std::string>> files;
+  auto add = [&](const fs::path& dir, const std::string& name, std::string_view contents) {
+    files.emplace_back(dir / name, std::string(contents));
+  };
   switch (mode) {
     case 'S': {
-      auto state = readInMemory(data, "Fuzzed.xml");
+      auto state = readStateAlone(data);
       // Named after the state, when it can be, so that the group's naming rule passes and the
       // other rules are reached.
       std::string file =
           state && safeFileName(state->name + ".xml") ? state->name + ".xml" : "Fuzzed.xml";
       if (file == "Child.xml" || file == "Parent.xml") file = "Fuzzed.xml";
-      writeFile(f.group / file, data);
-      writeFile(f.group / "Child.xml", kChild);
-      writeFile(f.group / "Parent.xml", parentFile(state.get()));
-      writeFile(f.group / "G.scgxml", groupFile({file, "Child.xml", "Parent.xml"}));
-      writeFile(f.data / "StatechartProfiles-P.xml", kProfiles);
+      add(kGroupDir, file, data);
+      add(kGroupDir, "Child.xml", kChild);
+      add(kGroupDir, "Parent.xml", parentFile(state.get()));
+      add(kGroupDir, "G.scgxml", groupFile({file, "Child.xml", "Parent.xml"}));
+      add(kDataDir, "StatechartProfiles-P.xml", kProfiles);
       break;
     }
     case 'G':
-      (void)readInMemory(data, "G.scgxml");
-      writeFile(f.group / "G.scgxml", data);
-      writeFile(f.group / "Child.xml", kChild);
-      writeFile(f.group / "Parent.xml", parentFile(nullptr));
-      writeFile(f.data / "StatechartProfiles-P.xml", kProfiles);
+      add(kGroupDir, "G.scgxml", data);
+      add(kGroupDir, "Child.xml", kChild);
+      add(kGroupDir, "Parent.xml", parentFile(nullptr));
+      add(kDataDir, "StatechartProfiles-P.xml", kProfiles);
       break;
     case 'P':
-      (void)readInMemory(data, "StatechartProfiles-P.xml");
-      writeFile(f.data / "StatechartProfiles-P.xml", data);
-      writeFile(f.group / "Child.xml", kChild);
-      writeFile(f.group / "Parent.xml", parentFile(nullptr));
-      writeFile(f.group / "G.scgxml", groupFile({"Child.xml", "Parent.xml"}));
+      add(kDataDir, "StatechartProfiles-P.xml", data);
+      add(kGroupDir, "Child.xml", kChild);
+      add(kGroupDir, "Parent.xml", parentFile(nullptr));
+      add(kGroupDir, "G.scgxml", groupFile({"Child.xml", "Parent.xml"}));
       break;
-    default:
+    default: {
+      std::vector<std::string> states;
+      bool hasGroup = false;
       for (const Section& s : splitBundle(data)) {
-        (void)readInMemory(s.contents, s.name);
         bool profiles = s.name.rfind("StatechartProfiles-", 0) == 0;
-        writeFile((profiles ? f.data : f.group) / s.name, s.contents);
+        bool group = s.name.ends_with(".scgxml");
+        hasGroup = hasGroup || group;
+        if (!profiles && !group) states.push_back(s.name);
+        add(profiles ? kDataDir : kGroupDir, s.name, s.contents);
       }
+      // State files alone still meet the group rules.
+      if (!hasGroup) add(kGroupDir, "G.scgxml", groupFile(states));
       break;
+    }
   }
-  validatePackage(data.empty() ? 0U : static_cast<unsigned char>(data.back()));
+  validatePackage(files, data.empty() ? 0U : static_cast<unsigned char>(data.back()));
   return 0;
 }

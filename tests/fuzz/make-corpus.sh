@@ -11,6 +11,11 @@
 #                    and its package's profiles)
 # OUT/values         seeds of fuzz_values: every default value and condition expression found,
 #                    behind the byte that selects its type
+# OUT/conditions     seeds of fuzz_conditions: every condition expression found, as it is
+# OUT/profiles       seeds of fuzz_profiles: every profiles file, as it is
+# OUT/ice_params     seeds of fuzz_ice_params: each default value as the inputs of an Ice
+#                    request (enter, sendEvent, VisitCallback::finished), in the Ice 1.1
+#                    encoding, behind the byte that selects the operation
 # Files are named by the SHA-1 of their contents, so the same seed is kept once.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -18,7 +23,7 @@ src=$(cd "$here/../.." && pwd)
 out=${1:?usage: make-corpus.sh OUT [SAMPLES]}
 samples=${2:-$src/../shared/armarx-samples}
 [[ -f "$samples/MANIFEST.txt" ]] || { echo "make-corpus.sh: no ArmarX samples at $samples" >&2; exit 2; }
-mkdir -p "$out/read_validate" "$out/values"
+mkdir -p "$out/read_validate" "$out/values" "$out/conditions" "$out/profiles" "$out/ice_params"
 
 python3 - "$out" "$samples" "$src/packages" "$src/examples" "$src/tests/cli" "$src/tests/unit/data" <<'EOF'
 import hashlib, os, sys, xml.etree.ElementTree as ET
@@ -64,6 +69,31 @@ def type_index(text):
         return None
     return single_index(text)
 
+# The Ice 1.1 encoding of the operations' parameters (see fuzz_ice_params.cpp).
+def ice_size(n):
+    return bytes([n]) if n < 255 else b"\xff" + n.to_bytes(4, "little")
+
+def ice_string(text):
+    data = text.encode()
+    return ice_size(len(data)) + data
+
+def ice_params(params):
+    return ice_size(len(params)) + b"".join(ice_string(n) + ice_string(t) + ice_string(j) for n, t, j in params)
+
+def type_name(i):
+    short = SHORT[i % 15]
+    return short if i < 15 else ("List(%s)" if i < 30 else "Map(%s)") % short
+
+def ice_requests(i, json):
+    params = ice_params([("p", type_name(i), json)])
+    visit = (7).to_bytes(8, "little")
+    # enter with a null callback proxy, then with an indirect one ("cb" @ adapter "A")
+    save("ice_params", b"\x00" + visit + ice_string("S") + params + b"\x00\x00")
+    save("ice_params", b"\x00" + visit + ice_string("S") + params + ice_string("cb") + ice_string("")
+         + b"\x00\x00\x00\x01\x00\x01\x01\x00" + ice_string("A"))
+    save("ice_params", b"\x01" + visit + ice_string("Go") + params)
+    save("ice_params", b"\x04" + visit + ice_string("Success") + params + ice_string(""))
+
 def values_of(data):
     try:
         root = ET.fromstring(data)
@@ -74,9 +104,11 @@ def values_of(data):
         for d in p.iter("DefaultValue"):
             if i is not None and d.get("value") is not None:
                 save("values", bytes([i]) + d.get("value").encode())
+                ice_requests(i, d.get("value"))
     for c in root.iter("Condition"):
         if c.get("expression") is not None:
             save("values", bytes([45]) + c.get("expression").encode())
+            save("conditions", c.get("expression").encode())
 
 def package_root(group_dir):
     # <Package>/source/<Package>/statecharts/<Group>, as scc's Workspace sees it.
@@ -113,8 +145,11 @@ for root in roots:
                 data = read(path)
                 if name.startswith("StatechartProfiles-"):
                     save("read_validate", b"P" + data)
+                    save("profiles", data)
                 else:
                     save("read_validate", data)
                     values_of(data)
 EOF
-echo "make-corpus.sh: $(ls "$out/read_validate" | wc -l) seeds for fuzz_read_validate, $(ls "$out/values" | wc -l) for fuzz_values in $out"
+for kind in read_validate values conditions profiles ice_params; do
+  echo "make-corpus.sh: $(ls "$out/$kind" | wc -l) seeds for fuzz_$kind in $out/$kind"
+done
