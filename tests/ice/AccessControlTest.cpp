@@ -71,6 +71,7 @@ TEST(IceAccessControl, WithoutTheRunsSecretNothingOfTheRunCanBeListedCalledOrReR
        group, "HoldOrRecover", "-i", "marker=\"" + marker + "\""},
       log);
   ASSERT_GT(run, 0);
+  test::StopsAtEnd stop(run);
   ASSERT_TRUE(test::eventually([&] { return std::filesystem::exists(marker + ".entered"); }, 20s))
       << slurp(log);
 

@@ -225,6 +225,7 @@ TEST(IceComponents, SccRunStopsAtOnceWhileWaitingForComponents) {
                    locator->proxy(), "--component-timeout-ms", "60000", group, "CountJoints"},
                   log);
   ASSERT_GT(pid, 0);
+  test::StopsAtEnd stop(pid);
   ASSERT_TRUE(test::eventually(
       [&] { return slurp(log).find("waiting for its components") != std::string::npos; }, 20s))
       << slurp(log);

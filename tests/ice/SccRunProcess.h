@@ -1,8 +1,10 @@
 #pragma once
 // A real `scc run` as a child process of a test, with its output in a file the test reads.
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/types.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -36,5 +38,33 @@ inline pid_t spawnSccRun(const std::vector<std::string>& args, const std::string
   posix_spawn_file_actions_destroy(&actions);
   return pid;
 }
+
+// True once `pid` has exited (and is reaped) within 10 s.
+inline bool waitedFor(pid_t pid) {
+  for (int i = 0; i < 1000; ++i) {
+    if (waitpid(pid, nullptr, WNOHANG) == pid) return true;
+    usleep(10000);
+  }
+  return false;
+}
+
+// Stops the scc run by its PID (SIGINT, then SIGKILL) if the test ends before it does, so a
+// failed assertion leaves no run and no offerer behind.
+class StopsAtEnd {
+ public:
+  explicit StopsAtEnd(pid_t pid) : pid_(pid) {}
+  ~StopsAtEnd() {
+    if (pid_ <= 0 || waitpid(pid_, nullptr, WNOHANG) != 0) return;
+    kill(pid_, SIGINT);
+    if (waitedFor(pid_)) return;
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+  StopsAtEnd(const StopsAtEnd&) = delete;
+  StopsAtEnd& operator=(const StopsAtEnd&) = delete;
+
+ private:
+  pid_t pid_;
+};
 
 }  // namespace scc::test
