@@ -1,8 +1,12 @@
 #include "scc/resolve/Workspace.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <deque>
 #include <exception>
 #include <mutex>
@@ -74,12 +78,12 @@ void Workspace::scanUnsorted(const fs::path& root, std::vector<fs::path>& groupF
       // Hidden folders (.git, .cache) and build trees hold no groups of their own.
       if (!name.empty() && name[0] == '.') it.disable_recursion_pending();
       if (fs::exists(p / "CMakeCache.txt", typeEc)) it.disable_recursion_pending();
-      // A folder that cannot be listed may hold groups: say so instead of skipping it.
-      std::error_code listEc;
-      fs::directory_iterator probe(p, listEc);
-      if (listEc && it.recursion_pending()) {
+      // A folder that cannot be listed may hold groups: say so instead of skipping it (the
+      // iterator's skip_permission_denied would skip it silently). access() asks the kernel
+      // without opening the folder a second time.
+      if (it.recursion_pending() && ::access(p.c_str(), R_OK | X_OK) != 0) {
         diags_.report(Rule::IoUnreadable, SourceLoc{sources_.addPath(p.string()), 0, 0, 0},
-                      "cannot read folder '" + p.string() + "': " + listEc.message() +
+                      "cannot read folder '" + p.string() + "': " + std::strerror(errno) +
                           "; the groups in it are not checked");
         it.disable_recursion_pending();
       }

@@ -3,7 +3,6 @@
 #include <mutex>
 #include <type_traits>
 
-#include "scc/runtime/Dispatch.h"
 #include "scc/runtime/Instance.h"
 #include "scc/runtime/Statechart.h"
 

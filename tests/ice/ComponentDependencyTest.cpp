@@ -209,6 +209,18 @@ TEST(IceComponents, SccRunStartsTheTopGroupOnlyOnceItsComponentsAnswer) {
   EXPECT_THAT(slurp(log), HasSubstr("output joints = 3"));
 }
 
+// scc run of IceComponentGroup's CountJoints against `locator`, which serves no component yet.
+pid_t spawnCountJoints(wire::LocalLocator& locator, const std::string& componentTimeoutMs,
+                       const std::string& log) {
+  const std::string group =
+      (test::iceData() / "source/IceTests/statecharts/IceComponentGroup/IceComponentGroup.scgxml")
+          .string();
+  return spawnSccRun({"--no-default-package-path", "--plugin", SCC_ICE_TEST_PLUGIN, "--locator",
+                      locator.proxy(), "--component-timeout-ms", componentTimeoutMs, group,
+                      "CountJoints"},
+                     log);
+}
+
 // Ctrl-C while scc run waits for the components ends it at once, naming what it waited for
 // (before, the signal was ignored until the wait gave up).
 TEST(IceComponents, SccRunStopsAtOnceWhileWaitingForComponents) {
@@ -217,13 +229,7 @@ TEST(IceComponents, SccRunStopsAtOnceWhileWaitingForComponents) {
   auto communicator = wire::makeCommunicator();
   Ice::CommunicatorHolder holder(communicator);
   auto locator = std::make_unique<wire::LocalLocator>(communicator);
-  const std::string group =
-      (test::iceData() / "source/IceTests/statecharts/IceComponentGroup/IceComponentGroup.scgxml")
-          .string();
-  pid_t pid =
-      spawnSccRun({"--no-default-package-path", "--plugin", SCC_ICE_TEST_PLUGIN, "--locator",
-                   locator->proxy(), "--component-timeout-ms", "60000", group, "CountJoints"},
-                  log);
+  pid_t pid = spawnCountJoints(*locator, "60000", log);
   ASSERT_GT(pid, 0);
   test::StopsAtEnd stop(pid);
   ASSERT_TRUE(test::eventually(
@@ -251,13 +257,7 @@ TEST(IceComponents, SccRunNamesTheComponentThatNeverAnswers) {
   auto communicator = wire::makeCommunicator();
   Ice::CommunicatorHolder holder(communicator);
   auto locator = std::make_unique<wire::LocalLocator>(communicator);
-  const std::string group =
-      (test::iceData() / "source/IceTests/statecharts/IceComponentGroup/IceComponentGroup.scgxml")
-          .string();
-  pid_t pid =
-      spawnSccRun({"--no-default-package-path", "--plugin", SCC_ICE_TEST_PLUGIN, "--locator",
-                   locator->proxy(), "--component-timeout-ms", "1000", group, "CountJoints"},
-                  log);
+  pid_t pid = spawnCountJoints(*locator, "1000", log);
   ASSERT_GT(pid, 0);
   int status = 0;
   ASSERT_TRUE(test::eventually([&] { return waitpid(pid, &status, WNOHANG) == pid; }, 30s))
