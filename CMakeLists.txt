@@ -19,7 +19,7 @@ endif()
 option(SCC_BUILD_TESTS "Build the test suite" ON)
 option(SCC_BUILD_BENCH "Build the benchmarks" ON)
 option(SCC_BUILD_FUZZ "Build the libFuzzer targets (needs clang 19)" OFF)
-option(SCC_WITH_SIM "Build the ODE simulation (sim_ode/: libode-dev, liburdfdom-dev)" ON)
+option(SCC_WITH_SIM "Build the ODE simulation (scc/sim/: libode-dev, liburdfdom-dev)" ON)
 option(SCC_WITH_MIMALLOC "Link the scc executables with mimalloc (libmimalloc-dev)" ON)
 option(SCC_WITH_TOOLING "Build scc clone's C++ rewriting and scc lint (Clang libtooling: libclang-19-dev, llvm-19-dev)" ON)
 
@@ -42,9 +42,14 @@ set(SCC_SOURCE_PACKAGES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/packages")
 add_subdirectory(schemas)
 add_subdirectory(scc)
 add_subdirectory(scc/runtime)
+# The Ice transport (remote states, offerers, components over Ice): its own layer, so that the
+# core runtime stays free of Ice.
+add_subdirectory(scc/wire)
 if(SCC_WITH_SIM)
-  add_subdirectory(sim_ode)
+  add_subdirectory(scc/sim)
 endif()
+add_subdirectory(scc/launch)
+add_subdirectory(tools)
 
 # scc_add_statechart_group() in this build tree: the scc built here and its runtime.
 add_library(scc::runtime ALIAS scc_runtime)

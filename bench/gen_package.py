@@ -5,7 +5,7 @@
 
 writes OUTDIR/<Pkg>/source/<Pkg>/statecharts/<Group>/<Group>.scgxml, one <State>.xml per state and
 OUTDIR/<Pkg>/data/<Pkg>/StatechartProfiles-<Pkg>.xml, in the ArmarX editor's style (tabs, the element
-order of FORMAT.md, parameters and substates sorted by name, a blank line at the end).
+order of scc-format(5), parameters and substates sorted by name, a blank line at the end).
 
 The charts are meant to be valid, so that `scc validate OUTDIR` reports nothing:
 - every state has an upper-case unique uuid; parameters of several types, with ArmarX-JSON defaults

@@ -3,7 +3,7 @@
 #
 #   bench/validate_vs_xmllint.sh [SCC]
 #
-# SCC is the scc binary (default: build-bench/scc/cli/scc, then build/scc/cli/scc). Environment:
+# SCC is the scc binary (default: build-bench/bin/scc, then build/bin/scc). Environment:
 #   RUNS=10 WARMUP=2   hyperfine runs and warm-up runs per command (RUNS >= 5)
 #   SEED=1             generator seed
 #   SIZES="1000 10000" states per package (the ratios below need exactly two sizes)
@@ -22,7 +22,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
 scc=${1:-}
 if [[ -z $scc ]]; then
-  for c in "$root/build-bench/scc/cli/scc" "$root/build/scc/cli/scc"; do
+  for c in "$root/build-bench/bin/scc" "$root/build/bin/scc"; do
     [[ -x $c ]] && { scc=$c; break; }
   done
 fi

@@ -10,7 +10,7 @@ bash scripts/install-deps.sh --demo
 # into ./build.
 bash scripts/build.sh --dir build-release -DCMAKE_BUILD_TYPE=Release -DSCC_BUILD_TESTS=OFF -DSCC_BUILD_BENCH=OFF \
   -DSCC_WITH_TOOLING=OFF
-scc=build-release/scc/cli/scc
+scc=build-release/bin/scc
 ex=examples
 say() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
 

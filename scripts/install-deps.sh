@@ -7,17 +7,17 @@
 set -euo pipefail
 
 demo=(
-  # build: compilers, CMake with Ninja and ccache; pkg-config finds ODE (sim_ode/CMakeLists.txt)
+  # build: compilers, CMake with Ninja and ccache; pkg-config finds ODE (scc/sim/CMakeLists.txt)
   build-essential cmake ninja-build ccache pkg-config
   # XML parsing and schema validation (scc/io)
   libxml2-dev
-  # maths, simulation, robot models (sim_ode/, the demo's robot)
+  # maths, simulation, robot models (scc/sim/, the demo's robot)
   libeigen3-dev libode-dev liburdfdom-dev
-  # CLI (scc/cli), JSON (values, traces), templates (scc generate)
+  # CLI (tools/), JSON (values, traces), templates (scc generate)
   libcli11-dev nlohmann-json3-dev libkainjow-mustache-dev
   # the allocator of the scc executables (scc generate and validate allocate per XML node)
   libmimalloc-dev
-  # distribution: the Ice runtime and slice2cpp (scc/runtime/ice; scc run's offerers)
+  # distribution: the Ice runtime and slice2cpp (scc/wire; scc run's offerers)
   libzeroc-ice-dev zeroc-ice-compilers
 )
 full=(

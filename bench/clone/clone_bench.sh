@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scc clone of the whole synthetic package with its C++ user code (one <State>.h/.cpp per state,
 # gen_package.py --user-code): every group is cloned under a prefix into a new package, the XML
-# rewritten and every C++ file rewritten with Clang (issue 7: goal < 30 s at 10k states). Also
+# rewritten and every C++ file rewritten with Clang (goal: < 30 s at 10k states). Also
 # the same clone without user code, to separate the XML part from the Clang part.
 #
 #   bench/clone/clone_bench.sh [SCC] [STATES] [GROUPS]     (RUNS=3: runs per case, median)
@@ -11,7 +11,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
-scc=${1:-$src/build/scc/cli/scc}
+scc=${1:-$src/build/bin/scc}
 states=${2:-10000}
 groups=${3:-100}
 runs=${RUNS:-3}

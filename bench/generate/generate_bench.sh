@@ -10,7 +10,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
-scc=${1:-$src/build/scc/cli/scc}
+scc=${1:-$src/build/bin/scc}
 states=${2:-10000}
 K=${K:-50}
 work=$(mktemp -d)

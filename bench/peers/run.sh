@@ -19,7 +19,7 @@ set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)
-scc="$root/build-release/scc/cli/scc"
+scc="$root/build-release/bin/scc"
 loops=1000000
 repeat=5
 slow=""

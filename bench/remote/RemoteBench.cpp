@@ -1,4 +1,4 @@
-// bench/remote (issue 5, Speed): distributed statecharts over Ice on 127.0.0.1, with a real
+// bench/remote: distributed statecharts over Ice on 127.0.0.1, with a real
 // scc-offerer process started the way scc run starts it.
 //   (a) EchoTop: one remote state (Echo) entered, reaching its end, and the parent's transition
 //       to its end state, against a raw Ice twoway round trip of the same request and reply
@@ -20,15 +20,15 @@
 #include <thread>
 #include <vector>
 
+#include "scc/launch/ProgramBuilder.h"
 #include "scc/resolve/Workspace.h"
 #include "scc/runtime/PluginLoader.h"
-#include "scc/runtime/ProgramBuilder.h"
 #include "scc/runtime/Statechart.h"
-#include "scc/runtime/ice/IceRemoteStates.h"
-#include "scc/runtime/ice/IceSetup.h"
-#include "scc/runtime/ice/IceValues.h"
-#include "scc/runtime/ice/LocalLocator.h"
-#include "scc/runtime/ice/OffererLauncher.h"
+#include "scc/wire/IceRemoteStates.h"
+#include "scc/wire/IceSetup.h"
+#include "scc/wire/IceValues.h"
+#include "scc/wire/LocalLocator.h"
+#include "scc/wire/OffererLauncher.h"
 
 namespace {
 
@@ -60,9 +60,9 @@ struct Charts {
   }
   std::shared_ptr<const runtime::Program> program(const std::string& group,
                                                   const std::string& state) {
-    runtime::BuildOptions options;
+    launch::BuildOptions options;
     options.registry = &registry;
-    auto p = runtime::buildProgram(ws, *ws.findGroup(group), state, options);
+    auto p = launch::buildProgram(ws, *ws.findGroup(group), state, options);
     if (!p || diags.hasErrors()) throw std::runtime_error("bench chart does not load");
     return *p;
   }

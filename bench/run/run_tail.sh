@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Whole-process wall time of `scc run` on the counter loop of examples/CounterLoop (issue 15):
+# Whole-process wall time of `scc run` on the counter loop of examples/CounterLoop:
 # the default distributed run (Counter is a RemoteState of SccUtility, in an offerer process)
 # for max=1, 10, 60 and 100, and --single-process for the same. The goal: max=100 at most
 # 0.3 s more than max=1 over processes. Medians of hyperfine runs; the chart's own duration
@@ -9,7 +9,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
-scc=${1:-$src/build/scc/cli/scc}
+scc=${1:-$src/build/bin/scc}
 runs=${RUNS:-10}
 group=$src/examples/CounterLoop/source/CounterLoop/statecharts/CounterLoopGroup/CounterLoopGroup.scgxml
 work=$(mktemp -d)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Whole-process start-up of `scc run --single-process` on a chart of 10, 100 and 1000 states
-# (issue 16): bench/gen_package.py writes one group of N states; the run starts the group's
-# largest composite state, whose first entry ends the run at once (a required input is not
-# given), so the wall time is the start-up up to the first onEnter plus the process's exit.
+# (goal: under 50 ms for 1000 states): bench/gen_package.py writes one group of N states; the
+# run starts the group's largest composite state, whose first entry ends the run at once (a
+# required input is not given), so the wall time is the start-up up to the first onEnter plus
+# the process's exit.
 # Beside it, the same process doing less: `scc --version` (loading the executable) and
 # `scc validate GROUP` (reading and checking the group, which scc run does first).
 #
@@ -10,7 +11,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
-scc=${1:-$src/build-release/scc/cli/scc}
+scc=${1:-$src/build-release/bin/scc}
 runs=${RUNS:-10}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

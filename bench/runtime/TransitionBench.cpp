@@ -1,5 +1,5 @@
 // ns and allocations per transition of the scc runtime, and the same transitions in
-// Boost.Statechart, in one binary (issue: runtime speed). See bench/README.md.
+// Boost.Statechart, in one binary (goal: not slower than Boost.Statechart). See bench/README.md.
 //  Deep:  Ping <-> Pong, leaves three levels below the top state, 4 int parameters mapped
 //         from their parent on each transition (exit + mapping + enter).
 //  Loop:  Self -> Self with one int mapped.
@@ -14,8 +14,8 @@
 #include <boost/statechart/transition.hpp>
 
 #include "AllocationCounter.h"
+#include "scc/launch/ProgramBuilder.h"
 #include "scc/resolve/Workspace.h"
-#include "scc/runtime/ProgramBuilder.h"
 #include "scc/runtime/Statechart.h"
 
 namespace {
@@ -31,8 +31,8 @@ struct SccChart {
   explicit SccChart(const char* state) {
     ws.addSearchRoot(SCC_BENCH_DATA);
     ws.load();
-    scc::runtime::BuildOptions options;
-    auto program = scc::runtime::buildProgram(ws, *ws.findGroup("BenchGroup"), state, options);
+    scc::launch::BuildOptions options;
+    auto program = scc::launch::buildProgram(ws, *ws.findGroup("BenchGroup"), state, options);
     if (!program || diags.hasErrors()) throw std::runtime_error("bench chart does not load");
     chart = std::make_unique<Statechart>(*program);
     chart->start({});

@@ -1,4 +1,4 @@
-# Simulation benchmarks (issue 6): real-time factor of the ARMAR-like robot and the cost of
+# Simulation benchmarks: real-time factor of the ARMAR-like robot and the cost of
 # installed literals. Run by hand: scc_sim_bench [ROUNDS] (figures in bench/README.md).
 add_executable(scc_sim_bench SimBench.cpp)
 target_link_libraries(scc_sim_bench PRIVATE scc_sim_units)

@@ -1,4 +1,4 @@
-// Simulation benchmarks (issue 6), run by hand: scc_sim_bench [ROUNDS]
+// Simulation benchmarks, run by hand: scc_sim_bench [ROUNDS]
 //  (a) real-time factor of the ARMAR-like robot at 1 kHz on one core: the world with the
 //      robot's observers (as scc run builds it) stepped on this thread, standing still and with
 //      both arms moving between two poses; simulated seconds per wall second.
@@ -21,7 +21,7 @@
 
 #include "scc/model/ConditionExpression.h"
 #include "scc/runtime/observers/ConditionHandler.h"
-#include "sim_ode/units/SimSession.h"
+#include "scc/sim/units/SimSession.h"
 
 using namespace scc;
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Faults under load (issue 17): a chart of 10 groups in 10 offerer processes runs while this
-script kill -9s a random offerer, KILLS times. Checked at the end:
+"""Faults under load (bench/HISTORY.md, "Faults under load"): a chart of 10 groups in 10
+offerer processes runs while this script kill -9s a random offerer, KILLS times. Checked at
+the end:
 - every kill of an offerer whose state was active is a Failure in its parent, and the chart
   goes on (the parent takes the Failure transition); a kill of an idle offerer is a restart;
 - every restarted offerer serves again (its state is entered and ends after the kill);
@@ -30,7 +31,7 @@ import time
 here = os.path.dirname(os.path.abspath(__file__))
 src = os.path.dirname(os.path.dirname(here))
 ap = argparse.ArgumentParser()
-ap.add_argument("scc", nargs="?", default=os.path.join(src, "build-release/scc/cli/scc"))
+ap.add_argument("scc", nargs="?", default=os.path.join(src, "build-release/bin/scc"))
 ap.add_argument("--kills", type=int, default=1000)
 ap.add_argument("--interval-ms", type=int, default=100)
 ap.add_argument("--work-ms", type=int, default=20)

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "scc/check/CheckContext.h"
-#include "scc/resolve/ProxyCatalog.h"
+#include "scc/model/ProxyCatalog.h"
 #include "scc/support/Files.h"
 #include "scc/support/Text.h"
 
@@ -108,16 +108,17 @@ void checkGroupFiles(CheckContext& ctx, const model::Group& group) {
 
 void checkProxies(CheckContext& ctx, const model::Group& group) {
   std::vector<std::string> known;
-  for (const resolve::ProxyInfo& p : resolve::knownProxies()) known.emplace_back(p.member);
+  for (const model::ProxyInfo& p : model::knownProxies())
+    known.emplace_back(p.member);
   for (const model::Proxy& p : group.proxies) {
     SourceLoc at = ctx.attr(p.loc, "value");
-    auto member = resolve::proxyMember(p.value);
+    auto member = model::proxyMember(p.value);
     if (!member) {
       ctx.report(Rule::ProxyKeyMalformed, at, "proxy '" + p.value + "' is not of the form <Lib>.<member>, e.g. "
                                               "RobotAPIInterfaces.kinematicUnit");
       continue;
     }
-    if (resolve::findProxy(p.value) == nullptr) {
+    if (model::findProxy(p.value) == nullptr) {
       ctx.report(Rule::ProxyKeyUnknown, at,
                  "proxy '" + p.value + "' names a component scc does not know" +
                      didYouMean(std::string(*member), known))

@@ -3,7 +3,7 @@
 #include <map>
 
 #include "scc/check/CheckContext.h"
-#include "scc/io/ValueCodec.h"
+#include "scc/json/ValueCodec.h"
 #include "scc/model/ConditionExpression.h"
 #include "scc/model/Conversion.h"
 #include "scc/support/Text.h"
@@ -188,7 +188,7 @@ private:
                     "a Value mapping needs a value='...' attribute with the JSON of the value");
         return;
       }
-      auto v = io::parseAnyValue(*m.value, toType);
+      auto v = json::parseAnyValue(*m.value, toType);
       if (!v) {
         ctx_.report(Rule::MappingValueInvalid, ctx_.attrOffset(m.loc, "value", v.error().offset),
                     "value for '" + m.to + "' (" + toType.docName() + ") is invalid: " + v.error().message);

@@ -4,7 +4,7 @@
 #include <set>
 
 #include "scc/check/CheckContext.h"
-#include "scc/io/ValueCodec.h"
+#include "scc/json/ValueCodec.h"
 #include "scc/support/Text.h"
 
 namespace scc::check {
@@ -38,8 +38,8 @@ void checkDefaults(CheckContext& ctx, const model::State& state, const model::Pa
     if (!type.valid()) continue;
     // Most defaults are well-formed: the fast check proves that without decoding; the decoder
     // sees the rest and gives the verdict and the message.
-    if (io::knownValidArmarXValue(d.value, type)) continue;
-    auto value = io::parseArmarXValue(d.value, type);
+    if (json::knownValidArmarXValue(d.value, type)) continue;
+    auto value = json::parseArmarXValue(d.value, type);
     if (!value) {
       ctx.report(Rule::DefaultInvalid, ctx.attrOffset(d.loc, "value", value.error().offset),
                  "default of '" + p.name + "' (" + type.docName() + ") in state '" + state.name +

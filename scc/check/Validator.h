@@ -1,5 +1,5 @@
 #pragma once
-// scc validate: the semantic rules of FORMAT.md over groups of a workspace. Each rule has a
+// scc validate: the semantic rules of scc-format(5) over groups of a workspace. Each rule has a
 // stable id (scc/support/Rules.def), a positive and a negative test, and a line in
 // man/scc-validate.1.
 #include <optional>

@@ -1,6 +1,6 @@
 #pragma once
 // The profiles file of the --into package (data/<Package>/StatechartProfiles-<Package>.xml,
-// FORMAT.md "Profiles"): the clones keep their originals' per-profile defaults and
+// scc-format(5), "Profiles"): the clones keep their originals' per-profile defaults and
 // Configurations, so every profile they name must be defined where the clones will be used,
 // not only in the originals' package. Profiles that scc ships (SccUtility's) or that the
 // target package defines already need nothing; the others are added with their parents.

@@ -3,8 +3,8 @@
 #include <set>
 
 #include "scc/gen/CppNames.h"
+#include "scc/model/ProxyCatalog.h"
 #include "scc/model/StateSignature.h"
-#include "scc/resolve/ProxyCatalog.h"
 #include "scc/resolve/Resolver.h"
 #include "scc/support/Text.h"
 
@@ -80,7 +80,7 @@ data proxyData(const model::Group& group, data& headers) {
   std::set<std::string> seenHeaders;
   headers = data::type::list;
   for (const model::Proxy& p : group.proxies) {
-    const resolve::ProxyInfo* info = resolve::findProxy(p.value);
+    const model::ProxyInfo* info = model::findProxy(p.value);
     if (info == nullptr) continue;  // validate warns; there is no typed getter for it
     data item;
     item.set("key", p.value);
@@ -100,7 +100,7 @@ data proxyData(const model::Group& group, data& headers) {
 std::size_t countKnownProxies(const model::Group& group) {
   std::size_t n = 0;
   for (const model::Proxy& p : group.proxies)
-    n += resolve::findProxy(p.value) != nullptr ? 1 : 0;
+    n += model::findProxy(p.value) != nullptr ? 1 : 0;
   return n;
 }
 
@@ -161,7 +161,7 @@ std::optional<std::vector<GeneratedFile>> generateGroup(const resolve::Workspace
   context.set("proxyCount", std::to_string(countKnownProxies(group)));
   std::vector<std::string> keys;
   for (const model::Proxy& p : group.proxies) {
-    if (resolve::findProxy(p.value) != nullptr) keys.push_back("\"" + p.value + "\"");
+    if (model::findProxy(p.value) != nullptr) keys.push_back("\"" + p.value + "\"");
   }
   context.set("requiredInit", "{" + join(keys, ", ") + "}");
   out.push_back({dir / (group.name + "StatechartContext.generated.h"),

@@ -1,5 +1,5 @@
 #pragma once
-// Parameter types: the ArmarX Ice type ids of FORMAT.md, their short (docType) names and the
+// Parameter types: the ArmarX Ice type ids of scc-format(5), their short (docType) names and the
 // containers List(T) and Map(T). Containers hold single values, as in ArmarX.
 #include <cstdint>
 #include <optional>

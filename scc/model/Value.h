@@ -1,5 +1,5 @@
 #pragma once
-// A parameter value of any FORMAT.md type. The variant's alternative index equals the
+// A parameter value of any type of scc-format(5). The variant's alternative index equals the
 // TypeKind, so a value knows its type without a separate tag.
 #include <cstdint>
 #include <map>

@@ -1,4 +1,4 @@
 scc_library(scc_resolve
-  SOURCES ProxyCatalog.cpp Resolver.cpp Workspace.cpp
+  SOURCES PackagePath.cpp Resolver.cpp Workspace.cpp
   PUBLIC_DEPS scc_io
   PRIVATE_DEPS Threads::Threads)

@@ -288,8 +288,9 @@ void Workspace::planStates(GroupJob& job, std::vector<StateJob>& stateJobs) {
       job.steps.push_back({GroupJob::Step::Skip});
       continue;
     }
-    // A group's states live in its folder (FORMAT.md). A path that leaves it is never read: a
-    // group file from elsewhere must not make scc read, and quote, any file on the machine.
+    // A group's states live in its folder (scc-format(5), "Group file"). A path that leaves it is
+    // never read: a group file from elsewhere must not make scc read, and quote, any file on the
+    // machine.
     if (!staysInside(entry.filename)) {
       job.steps.push_back({GroupJob::Step::Outside});
       continue;
@@ -327,10 +328,11 @@ void Workspace::commitGroup(GroupJob& job, std::vector<StateJob>& stateJobs) {
           .report(Rule::GroupStateOutside, sources_.attributeLoc(entry.loc, "filename"),
                   "group '" + group.name + "' lists state file '" + entry.filename +
                       "', which is outside the group's folder; it is not read")
-          .note(link ? "it is a symbolic link, or a path through one, that resolves outside the group's "
+          .note(link ? "it is a symbolic link, or a path through one, that resolves outside the "
+                       "group's "
                        "folder; replace it with the file itself"
                      : "state files are named relative to the group file and lie in its folder "
-                       "(FORMAT.md)");
+                       "(scc-format(5))");
       continue;
     }
     StateJob& s = stateJobs[step.job];

@@ -21,7 +21,7 @@ struct PendingDrain {
 struct DispatchState {
   // Defers a drain of `level` to this thread's outermost call. A level already due moves to the
   // top instead of being listed twice: a loop of events raised from onEnter never returns to
-  // depth 0, so one entry per event would grow without bound (issue 16).
+  // depth 0, so one entry per event would grow without bound.
   void deferDrain(Statechart* chart, Level* level, Instance* parent) {
     for (auto it = pending.begin(); it != pending.end(); ++it) {
       if (it->level == level) {

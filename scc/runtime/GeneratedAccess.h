@@ -1,6 +1,6 @@
 #pragma once
 // The typed parameter access that generated code calls. These templates are only declared
-// here and instantiated once, in the runtime library, for every parameter type of FORMAT.md
+// here and instantiated once, in the runtime library, for every parameter type of scc-format(5)
 // (GeneratedAccess.cpp): a generated accessor compiles to a call, so a generated header adds
 // little to the compile time of user code.
 #include <cstdint>

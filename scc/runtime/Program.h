@@ -1,8 +1,8 @@
 #pragma once
-// The executable form of a statechart (DESIGN.md "The runtime"): states, substates, transitions
-// and parameters compiled into indexed tables. Events are interned to small integers and
-// mappings are precomputed copy lists, so that dispatching an event, leaving and entering
-// states and copying parameters is array work with no string look-ups.
+// The executable form of a statechart: states, substates, transitions and parameters compiled
+// into indexed tables. Events are interned to small integers and mappings are precomputed copy
+// lists, so that dispatching an event, leaving and entering states and copying parameters is
+// array work with no string look-ups.
 #include <cstdint>
 #include <deque>
 #include <memory>

@@ -1,8 +1,9 @@
 #pragma once
-// Where states of other groups run when they are not in this process (DESIGN.md: groups are
-// units of distribution). The executor enters a RemoteState whose group is remote through this
-// interface instead of running it locally: the caller cannot tell the difference except in
-// speed, and in Failure when the other process dies. runtime/ice implements it over ZeroC Ice.
+// Where states of other groups run when they are not in this process (groups are units of
+// distribution: scc-run(1), PROCESS MODEL). The executor enters a RemoteState whose group is
+// remote through this interface instead of running it locally: the caller cannot tell the
+// difference except in speed, and in Failure when the other process dies. scc/wire implements it
+// over ZeroC Ice.
 #include <cstdint>
 #include <functional>
 #include <string>

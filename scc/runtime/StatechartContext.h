@@ -13,7 +13,8 @@
 
 namespace scc::runtime {
 
-// Gives components to contexts: scc run registers the simulated units here (issue: robots).
+// Gives components to contexts: scc run registers the simulated units here (scc-run(1),
+// SIMULATED ROBOTS).
 class ComponentDirectory {
  public:
   virtual ~ComponentDirectory() = default;

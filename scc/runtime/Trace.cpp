@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scc/io/ValueCodec.h"
+#include "scc/json/ValueCodec.h"
 #include "scc/runtime/Instance.h"
 #include "scc/runtime/Program.h"
 
@@ -13,7 +13,7 @@ nlohmann::json parameters(const ParamTable& table, const ParamValues& values) {
   nlohmann::json j = nlohmann::json::object();
   for (std::size_t k = 0; k < table.size(); ++k) {
     if (values.values[k].isSet())
-      j[table.params[k].name] = nlohmann::json::parse(io::encodePlainValue(values.values[k]));
+      j[table.params[k].name] = nlohmann::json::parse(json::encodePlainValue(values.values[k]));
   }
   return j;
 }
@@ -51,7 +51,7 @@ void Trace::eventSent(const Event& e) {
   if (!e.params().empty()) {
     nlohmann::json p = nlohmann::json::object();
     for (const auto& [name, value] : e.params())
-      p[name] = nlohmann::json::parse(io::encodePlainValue(value));
+      p[name] = nlohmann::json::parse(json::encodePlainValue(value));
     j["params"] = p;
   }
   write(j.dump());

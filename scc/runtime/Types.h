@@ -1,5 +1,5 @@
 #pragma once
-// The C++ types of statechart parameters (FORMAT.md "Types and values"), as user code and the
+// The C++ types of statechart parameters (scc-format(5), "Types and values"), as user code and the
 // generated wrappers see them, and their conversion to and from model::Value.
 #include <Eigen/Core>
 #include <Eigen/Geometry>

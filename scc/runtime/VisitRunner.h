@@ -1,6 +1,6 @@
 #pragma once
 // Runs visits of states in this process, each as its own Statechart with the visited state as
-// its top state: what a RemoteStateOfferer does for its callers (runtime/ice), and where a
+// its top state: what a RemoteStateOfferer does for its callers (scc/wire), and where a
 // DynamicRemoteState's target runs when its group is not remote. It is a RemoteStates, so the
 // executor enters such a state exactly as it enters one in another process.
 #include <chrono>

@@ -1,5 +1,6 @@
 #pragma once
-// Errors are values across stage boundaries (DESIGN.md): Expected<T> holds a T or an Error.
+// Errors are values across stage boundaries (ARCHITECTURE.md, "Conventions"): Expected<T> holds
+// a T or an Error.
 #include <string>
 #include <utility>
 #include <variant>

@@ -39,3 +39,6 @@ set_tests_properties(cli.rule-catalogue PROPERTIES LABELS cli TIMEOUT 60)
 # The layering of ARCHITECTURE.md: no #include edge a layer may not have.
 add_test(NAME cli.include-edges COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/include-edges.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.include-edges PROPERTIES LABELS cli TIMEOUT 60)
+# The component table (scc/model/Components.def) against the Slice and the man pages.
+add_test(NAME cli.component-catalogue COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/component-catalogue.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.component-catalogue PROPERTIES LABELS cli TIMEOUT 60)

@@ -74,20 +74,20 @@ scc_fuzz_target(fuzz_profiles)
 # The offerer's side of the wire: the Slice code of RemoteStateOfferer.ice, generated here too,
 # and scc's decoding of the parameters (IceValues.cpp), against the system's Ice library.
 find_package(Ice 3.7 REQUIRED COMPONENTS Ice++11)
-set(fuzz_slice_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/scc/runtime/ice)
+set(fuzz_slice_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/scc/wire)
 set(fuzz_slice_cpp ${fuzz_slice_dir}/RemoteStateOfferer.cpp)
 add_custom_command(
   OUTPUT ${fuzz_slice_dir}/RemoteStateOfferer.h ${fuzz_slice_cpp}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${fuzz_slice_dir}
   COMMAND ${Ice_SLICE2CPP_EXECUTABLE} -I${Ice_SLICE_DIR} -I${PROJECT_SOURCE_DIR} --include-dir
-          scc/runtime/ice --output-dir ${fuzz_slice_dir}
-          ${PROJECT_SOURCE_DIR}/scc/runtime/ice/RemoteStateOfferer.ice
-  DEPENDS ${PROJECT_SOURCE_DIR}/scc/runtime/ice/RemoteStateOfferer.ice
+          scc/wire --output-dir ${fuzz_slice_dir}
+          ${PROJECT_SOURCE_DIR}/scc/wire/RemoteStateOfferer.ice
+  DEPENDS ${PROJECT_SOURCE_DIR}/scc/wire/RemoteStateOfferer.ice
   COMMENT "slice2cpp RemoteStateOfferer.ice (fuzz build)")
 set_source_files_properties(${fuzz_slice_cpp} PROPERTIES COMPILE_OPTIONS "-w")
 scc_fuzz_target(fuzz_ice_params)
 target_sources(fuzz_ice_params PRIVATE ${fuzz_slice_cpp}
-                                       ${PROJECT_SOURCE_DIR}/scc/runtime/ice/IceValues.cpp)
+                                       ${PROJECT_SOURCE_DIR}/scc/wire/IceValues.cpp)
 target_include_directories(fuzz_ice_params SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(fuzz_ice_params PRIVATE ICE_CPP11_MAPPING)
 target_link_libraries(fuzz_ice_params PRIVATE Ice::Ice++11)

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "scc/io/ValueCodec.h"
+#include "scc/json/ValueCodec.h"
 #include "scc/model/ConditionExpression.h"
 #include "scc/model/Type.h"
 
@@ -26,10 +26,10 @@ namespace scc::fuzz {
 inline void checkValue(std::string_view json, const model::Type& type) {
   (void)type.iceId();
   (void)type.docName();
-  (void)io::parseAnyValue(json, type);
-  auto value = io::parseArmarXValue(json, type);
+  (void)json::parseAnyValue(json, type);
+  auto value = json::parseArmarXValue(json, type);
   // The validator's fast path may only vouch for what the decoder accepts.
-  if (io::knownValidArmarXValue(json, type) && !value) {
+  if (json::knownValidArmarXValue(json, type) && !value) {
     violated("knownValidArmarXValue accepts a value that parseArmarXValue refuses",
              std::string(json) + "\n" + value.error().message);
   }
@@ -39,15 +39,15 @@ inline void checkValue(std::string_view json, const model::Type& type) {
   }
   (void)value->toDisplayString();
   if (value->type() != type) violated("a decoded value does not have the parameter's type", json);
-  std::string armarx = io::encodeArmarXValue(*value);
-  auto again = io::parseArmarXValue(armarx, type);
+  std::string armarx = json::encodeArmarXValue(*value);
+  auto again = json::parseArmarXValue(armarx, type);
   if (!again || !(*again == *value)) {
     violated("the ArmarX encoding of a value does not read back as the same value",
              std::string(json) + "\nwritten as\n" + armarx + "\n" +
                  (again ? "" : again.error().message));
   }
-  std::string plain = io::encodePlainValue(*value);
-  auto plainAgain = io::parseAnyValue(plain, type);
+  std::string plain = json::encodePlainValue(*value);
+  auto plainAgain = json::parseAnyValue(plain, type);
   if (!plainAgain || !(*plainAgain == *value)) {
     violated("the plain encoding of a value does not read back as the same value",
              std::string(json) + "\nwritten as\n" + plain + "\n" +

@@ -33,9 +33,9 @@
 #include <vector>
 
 #include "FuzzChecks.h"
-#include "scc/io/ValueCodec.h"
-#include "scc/runtime/ice/IceValues.h"
-#include "scc/runtime/ice/RemoteStateOfferer.h"
+#include "scc/json/ValueCodec.h"
+#include "scc/wire/IceValues.h"
+#include "scc/wire/RemoteStateOfferer.h"
 
 namespace {
 
@@ -106,7 +106,7 @@ void checkParams(const Params& params) {
   for (const scc::wire::Param& p : params) {
     bytes += p.name.size() + p.type.size() + p.json.size();
     scc::model::Type type = scc::model::Type::parse(p.type);
-    if (!type.valid() || !scc::io::parseAnyValue(p.json, type)) continue;
+    if (!type.valid() || !scc::json::parseAnyValue(p.json, type)) continue;
     if (j >= values.size() || values[j].first != p.name || values[j].second.type() != type)
       violated("a parameter that decodes is not among the values, or has another type", p.type);
     ++j;

@@ -33,9 +33,9 @@
 #include "FuzzDiagnostics.h"
 #include "scc/check/Validator.h"
 #include "scc/io/Canonical.h"
-#include "scc/io/ValueCodec.h"
 #include "scc/io/XmlReader.h"
 #include "scc/io/XmlWriter.h"
+#include "scc/json/ValueCodec.h"
 #include "scc/model/ConditionExpression.h"
 #include "scc/resolve/Workspace.h"
 

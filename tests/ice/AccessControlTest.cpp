@@ -1,9 +1,10 @@
 // Another local user finds scc run's locator port on an offerer's command line (/proc shows it
 // to everyone) and the offerers' ports by scanning. Without the run's secret (SCC_RUN_SECRET,
 // which /proc shows only to the run's own user) it can neither list, call nor re-register
-// anything, and the run goes on undisturbed (issue 17: re-registering an offerer stalled a
-// crash-recovery run). The test plays that user with a communicator that has no secret, and
-// the run's own user (reading the run's environment) as the control that the calls work.
+// anything, and the run goes on undisturbed (before the secret, re-registering an offerer
+// stalled a crash-recovery run). The test plays that user with a communicator that has no
+// secret, and the run's own user (reading the run's environment) as the control that the calls
+// work.
 #include <gmock/gmock.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -14,8 +15,8 @@
 
 #include "OfferersFixture.h"
 #include "SccRunProcess.h"
-#include "scc/runtime/ice/RemoteStateOfferer.h"
-#include "scc/runtime/ice/RunSecret.h"
+#include "scc/wire/RemoteStateOfferer.h"
+#include "scc/wire/RunSecret.h"
 
 namespace scc {
 namespace {

@@ -1,4 +1,4 @@
-# Distributed statecharts over Ice with real scc-offerer processes (issue 5): crash recovery,
+# Distributed statecharts over Ice with real scc-offerer processes: crash recovery,
 # callers that die, events to remote instances (GoogleTest), and scc run's process handling
 # (scripts: the CrashTest example 200 times, signals and time-outs leave no offerer behind).
 add_library(IceTestPlugin MODULE plugin/IceTestStates.cpp)
@@ -18,7 +18,7 @@ scc_warnings(PlanningSkillsGroupPlugin)
 add_executable(scc_ice_tests CrashRecoveryTest.cpp RemoteEventsTest.cpp ComponentDependencyTest.cpp LargeParamsTest.cpp
                              AccessControlTest.cpp
                              IceConditionsTest.cpp)
-target_link_libraries(scc_ice_tests PRIVATE scc_runtime_ice scc_check GTest::gtest_main GTest::gmock)
+target_link_libraries(scc_ice_tests PRIVATE scc_launch GTest::gtest_main GTest::gmock)
 target_compile_definitions(scc_ice_tests PRIVATE SCC_ICE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                  SCC_RUNTIME_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/runtime/data"
                                                  SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
@@ -29,12 +29,12 @@ scc_warnings(scc_ice_tests)
 add_dependencies(scc_ice_tests scc scc-offerer IceTestPlugin)
 gtest_discover_tests(scc_ice_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ice TIMEOUT 120)
 
-# The robot components over Ice against a simulated robot's (needs sim_ode/): each unit and
+# The robot components over Ice against a simulated robot's (needs scc/sim/): each unit and
 # observer driven through its Ice adapter, and a group in an offerer using a simulation that runs
 # in scc run (--sim-offerers).
 if(SCC_WITH_SIM)
   add_executable(scc_ice_sim_tests IceUnitsTest.cpp SimOverIceTest.cpp)
-  target_link_libraries(scc_ice_sim_tests PRIVATE scc_runtime_ice scc_sim_units GTest::gtest_main GTest::gmock)
+  target_link_libraries(scc_ice_sim_tests PRIVATE scc_wire scc_sim_units GTest::gtest_main GTest::gmock)
   target_compile_definitions(scc_ice_sim_tests PRIVATE SCC_ICE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                        SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
                                                        SCC_BINARY="$<TARGET_FILE:scc>"

@@ -19,7 +19,7 @@
 #include "OfferersFixture.h"
 #include "SccRunProcess.h"
 #include "scc/runtime/components/KinematicUnit.h"
-#include "scc/runtime/ice/IceComponents.h"
+#include "scc/wire/IceComponents.h"
 
 namespace scc {
 namespace {

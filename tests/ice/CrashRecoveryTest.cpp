@@ -1,6 +1,7 @@
-// Crash recovery over Ice with real offerer processes (issue 5): a kill -9 of an offerer while
-// one of its states is active is a Failure in the parent, the launcher restarts it and later
-// entries work; a caller that dies has its visits broken in the offerer (onBreak runs there).
+// Crash recovery over Ice with real offerer processes (scc-run(1), PROCESS MODEL): a kill -9 of
+// an offerer while one of its states is active is a Failure in the parent, the launcher restarts
+// it and later entries work; a caller that dies has its visits broken in the offerer (onBreak
+// runs there).
 #include <fstream>
 #include <iostream>
 #include <sstream>

@@ -1,4 +1,4 @@
-// Conditions over Ice (runtime/ice/IceConditions.h), both ends in this process on two
+// Conditions over Ice (wire/IceConditions.h), both ends in this process on two
 // communicators: the handler's side with a real ConditionHandler and observer, the installing
 // side as an offerer has it. End to end with scc run and an offerer: SimOverIceTest.
 #include <gtest/gtest.h>
@@ -7,9 +7,9 @@
 #include <chrono>
 #include <thread>
 
-#include "scc/runtime/ice/IceConditions.h"
-#include "scc/runtime/ice/IceSetup.h"
 #include "scc/runtime/observers/ConditionHandler.h"
+#include "scc/wire/IceConditions.h"
+#include "scc/wire/IceSetup.h"
 
 namespace scc {
 namespace {

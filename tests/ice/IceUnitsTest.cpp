@@ -10,10 +10,10 @@
 #include <algorithm>
 
 #include "OfferersFixture.h"
-#include "scc/runtime/ice/ComponentServer.h"
-#include "scc/runtime/ice/IceComponents.h"
-#include "scc/runtime/ice/LocalLocator.h"
-#include "sim_ode/units/SimSession.h"
+#include "scc/sim/units/SimSession.h"
+#include "scc/wire/ComponentServer.h"
+#include "scc/wire/IceComponents.h"
+#include "scc/wire/LocalLocator.h"
 
 namespace scc {
 namespace {

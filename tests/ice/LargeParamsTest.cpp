@@ -1,6 +1,6 @@
 // Parameters of a few MiB (a point cloud, a long trajectory) give the same result in one
-// process and over Ice (issue 17: over 1 MiB, Ice's default message limit, the run failed
-// with "offerer ... died" while the offerer was alive). Over the limit, the caller fails the
+// process and over Ice (until 2026-12-22, over 1 MiB, Ice's default message limit, the run
+// failed with "offerer ... died" while the offerer was alive). Over the limit, the caller fails the
 // state naming Ice.MessageSizeMax instead of sending what the other side would refuse.
 #include <gmock/gmock.h>
 

@@ -15,10 +15,10 @@
 #include <thread>
 #include <vector>
 
-#include "scc/runtime/ice/IceRemoteStates.h"
-#include "scc/runtime/ice/IceSetup.h"
-#include "scc/runtime/ice/LocalLocator.h"
-#include "scc/runtime/ice/OffererLauncher.h"
+#include "scc/wire/IceRemoteStates.h"
+#include "scc/wire/IceSetup.h"
+#include "scc/wire/LocalLocator.h"
+#include "scc/wire/OffererLauncher.h"
 
 namespace scc::test {
 

@@ -1,4 +1,4 @@
-// Events sent to remote instances (issue 5): an event for a state that was already left is
+// Events sent to remote instances: an event for a state that was already left is
 // dropped, and 8 threads that send events to remote instances at once take each transition
 // exactly once. Chain (tests/ice/data) is S0 -E1-> S1 -E2-> ... S7 -E8-> Done; every state
 // it enters adds one to `count`, so a skipped transition shows as a count below 8, and one taken

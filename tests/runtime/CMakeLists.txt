@@ -7,7 +7,7 @@ set(runtime_test_defs SCC_RUNTIME_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                       SCC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 add_executable(scc_runtime_tests ${runtime_test_sources} ExamplesTest.cpp)
-target_link_libraries(scc_runtime_tests PRIVATE scc_runtime scc_check GTest::gtest_main)
+target_link_libraries(scc_runtime_tests PRIVATE scc_launch GTest::gtest_main)
 target_compile_definitions(scc_runtime_tests PRIVATE ${runtime_test_defs})
 scc_warnings(scc_runtime_tests)
 add_dependencies(scc_runtime_tests SccUtilityPlugin)
@@ -15,6 +15,8 @@ gtest_discover_tests(scc_runtime_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ru
 
 get_target_property(runtime_sources scc_runtime SOURCES)
 list(TRANSFORM runtime_sources PREPEND ${PROJECT_SOURCE_DIR}/scc/runtime/)
+# The harness builds its programs from a workspace (scc/launch), with the same instrumentation.
+list(APPEND runtime_sources ${PROJECT_SOURCE_DIR}/scc/launch/ProgramBuilder.cpp)
 foreach(san IN ITEMS thread address undefined)
   if(san STREQUAL "thread")
     set(label tsan)
@@ -44,7 +46,7 @@ add_test(NAME runtime.no-membarrier
          COMMAND scc_runtime_tests --gtest_filter=LevelMutex.*:Concurrency.*:HeldLevel.*:PlainLeaves.*)
 set_tests_properties(runtime.no-membarrier PROPERTIES LABELS runtime TIMEOUT 300 ENVIRONMENT SCC_NO_MEMBARRIER=1)
 
-# The counter loop run long by scc run: flat memory, and a stop that comes (issue 16).
+# The counter loop run long by scc run: flat memory, and a stop that comes.
 add_test(NAME runtime.long-loop
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/long-loop.py $<TARGET_FILE:scc> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(runtime.long-loop PROPERTIES LABELS runtime TIMEOUT 300)

@@ -41,8 +41,8 @@ TEST_F(Examples, ProfilesChooseDifferentDefaults) {
 TEST_F(Examples, ConfigurationMergesAlongTheProfileTree) {
   const model::Group* g = h.ws.findGroup("TableHeightGroup");
   ASSERT_NE(g, nullptr);
-  auto sim = runtime::mergedProperties(*g, {"Root", "TableHeightRobot", "TableHeightSimulation"});
-  auto real = runtime::mergedProperties(*g, {"Root", "TableHeightRobot", "TableHeightReal"});
+  auto sim = launch::mergedProperties(*g, {"Root", "TableHeightRobot", "TableHeightSimulation"});
+  auto real = launch::mergedProperties(*g, {"Root", "TableHeightRobot", "TableHeightReal"});
   EXPECT_EQ(sim["ArmarX.TableHeightGroupRemoteStateOfferer.RobotName"], "ArmarSimulated");
   EXPECT_EQ(real["ArmarX.TableHeightGroupRemoteStateOfferer.RobotName"], "Armar");
 }
@@ -56,7 +56,7 @@ TEST_F(Examples, TimeoutAtTheTopBreaksTheRunningLeaves) {
 
 // The counter loop raises each event from onEnter, so start() itself runs the whole loop. A stop
 // from another thread (Ctrl-C, --timeout-ms) must still take effect at once, with the states
-// broken, not when the loop would have ended (issue 16).
+// broken, not when the loop would have ended.
 TEST_F(Examples, ALoopRaisedFromOnEnterStopsFromAnotherThread) {
   auto chart = std::make_unique<runtime::Statechart>(h.program("CounterLoopGroup", "CountTo"));
   std::atomic<bool> started{false};

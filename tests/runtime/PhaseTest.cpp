@@ -115,10 +115,10 @@ TEST_F(Phases, StatesWithoutRunNeverLeaveTheCallingThread) {
   // on the timer thread that fires the timeout, and the worker pool never starts a thread.
   runtime::StateRegistry plain;
   h.registry.add<ExitOnlyLeaf>("PhaseGroup", "PhaseLeaf");
-  runtime::BuildOptions options;
+  launch::BuildOptions options;
   options.registry = &plain;
   plain.add<Inner>("PhaseGroup", "PhaseInner");
-  auto program = runtime::buildProgram(h.ws, h.group("PhaseGroup"), "PhaseOuter", options);
+  auto program = launch::buildProgram(h.ws, h.group("PhaseGroup"), "PhaseOuter", options);
   ASSERT_TRUE(program) << program.error().message;
   auto chartOwner = std::make_unique<runtime::Statechart>(*program);
   runtime::Statechart& chart = *chartOwner;

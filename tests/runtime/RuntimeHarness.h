@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "scc/check/Validator.h"
+#include "scc/launch/ProgramBuilder.h"
 #include "scc/resolve/Workspace.h"
-#include "scc/runtime/ProgramBuilder.h"
 #include "scc/runtime/StateRegistry.h"
 #include "scc/runtime/Statechart.h"
 #include "scc/support/DiagnosticPrinter.h"
@@ -53,10 +53,10 @@ public:
 
   std::shared_ptr<runtime::Program> program(const std::string& groupName, const std::string& state,
                                             const std::string& profile = "Root") {
-    runtime::BuildOptions options;
+    launch::BuildOptions options;
     options.profile = profile;
     options.registry = &registry;
-    auto p = runtime::buildProgram(ws, group(groupName), state, options);
+    auto p = launch::buildProgram(ws, group(groupName), state, options);
     if (!p) throw std::runtime_error(p.error().message);
     return *p;
   }

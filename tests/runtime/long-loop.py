@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The counter loop of examples/CounterLoop as a user runs it (scc run --single-process), long
-(issue 16): its peak RSS stays flat from 100k to 3M loops, and --timeout-ms, SIGINT, SIGTERM,
-SIGHUP and SIGQUIT stop an endless loop at once with its states broken and exit 3.
+(bench/HISTORY.md, "A long loop: memory and stopping"): its peak RSS stays flat from 100k to 3M
+loops, and --timeout-ms, SIGINT, SIGTERM, SIGHUP and SIGQUIT stop an endless loop at once with
+its states broken and exit 3.
 
 usage: long-loop.py SCC EXAMPLES_DIR
 """

@@ -33,9 +33,10 @@ add_test(NAME sim.zero-force-yields
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/zero-force.sh $<TARGET_FILE:scc> ${PROJECT_SOURCE_DIR} ${SCC_EXAMPLE_PLUGIN_DIR})
 set_tests_properties(sim.zero-force-yields PROPERTIES LABELS sim TIMEOUT 180)
 
-# The skills added for issue 6: MoveJoints' velocity mode, LookTo (HeadGroup), and GraspObject /
-# PlaceObject in the pick and place by ARMAR (PickAndPlaceAt), each checked on the physical
-# result (the recorded joint trajectory, the camera's gaze from the URDF, the sim's object pose).
+# Skills of examples/RobotSkills (its README): MoveJoints' velocity mode, LookTo (HeadGroup), and
+# GraspObject / PlaceObject in the pick and place by ARMAR (PickAndPlaceAt), each checked on the
+# physical result (the recorded joint trajectory, the camera's gaze from the URDF, the sim's
+# object pose).
 foreach(skill move-joints-velocity look-to armar-pick-and-place)
   add_test(NAME sim.${skill}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${skill}.sh $<TARGET_FILE:scc> ${PROJECT_SOURCE_DIR} ${SCC_EXAMPLE_PLUGIN_DIR})

@@ -12,7 +12,7 @@
 #include "scc/model/ConditionExpression.h"
 #include "scc/runtime/Condition.h"
 #include "scc/runtime/observers/ConditionHandler.h"
-#include "sim_ode/units/SimSession.h"
+#include "scc/sim/units/SimSession.h"
 
 namespace scc::sim {
 namespace {

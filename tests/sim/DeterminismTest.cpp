@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "SimTestSupport.h"
-#include "sim_ode/Simulation.h"
+#include "scc/sim/Simulation.h"
 
 namespace scc::sim {
 namespace {

@@ -4,8 +4,8 @@
 #include <fstream>
 
 #include "SimTestSupport.h"
-#include "sim_ode/units/PushScript.h"
-#include "sim_ode/units/SimSession.h"
+#include "scc/sim/units/PushScript.h"
+#include "scc/sim/units/SimSession.h"
 
 namespace scc::sim {
 namespace {

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "SimTestSupport.h"
-#include "sim_ode/units/Scene.h"
+#include "scc/sim/units/Scene.h"
 
 namespace scc::sim {
 namespace {

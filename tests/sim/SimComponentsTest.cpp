@@ -8,7 +8,7 @@
 #include "SimTestSupport.h"
 #include "scc/model/ConditionExpression.h"
 #include "scc/runtime/observers/ConditionHandler.h"
-#include "sim_ode/units/SimSession.h"
+#include "scc/sim/units/SimSession.h"
 
 namespace scc::sim {
 namespace {

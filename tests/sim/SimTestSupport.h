@@ -5,8 +5,8 @@
 
 #include <memory>
 
-#include "sim_ode/RobotModel.h"
-#include "sim_ode/World.h"
+#include "scc/sim/RobotModel.h"
+#include "scc/sim/World.h"
 
 namespace scc::sim::test {
 

@@ -5,9 +5,9 @@
 #include <Eigen/Geometry>
 
 #include "SimTestSupport.h"
-#include "sim_ode/units/SimForceTorqueObserver.h"
-#include "sim_ode/units/SimKinematicUnit.h"
-#include "sim_ode/units/SimTCPControlUnit.h"
+#include "scc/sim/units/SimForceTorqueObserver.h"
+#include "scc/sim/units/SimKinematicUnit.h"
+#include "scc/sim/units/SimTCPControlUnit.h"
 
 namespace scc::sim {
 namespace {

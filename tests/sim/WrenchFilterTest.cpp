@@ -1,5 +1,5 @@
-// The force/torque sensors' low-pass (sim_ode/WrenchFilter.h): a spike in, a smooth reading out.
-#include "sim_ode/WrenchFilter.h"
+// The force/torque sensors' low-pass (scc/sim/WrenchFilter.h): a spike in, a smooth reading out.
+#include "scc/sim/WrenchFilter.h"
 
 #include <gtest/gtest.h>
 

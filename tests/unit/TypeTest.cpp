@@ -1,4 +1,4 @@
-// Parameter types (FORMAT.md "Types and values"): Ice ids, short docType names, containers in
+// Parameter types (scc-format(5), "Types and values"): Ice ids, short docType names, containers in
 // both spellings, and names that are not types.
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@ struct Single {
   const char* doc;
 };
 
-// The table of FORMAT.md, written out independently of the implementation's table.
+// The table of scc-format(5), written out independently of the implementation's table.
 constexpr Single kSingles[] = {
     {TypeKind::Bool, "::armarx::BoolVariantData", "bool"},
     {TypeKind::Int, "::armarx::IntVariantData", "int"},

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "TestSupport.h"
-#include "scc/io/ValueCodec.h"
 #include "scc/io/XmlReader.h"
+#include "scc/json/ValueCodec.h"
 #include "scc/support/Files.h"
 
 namespace scc {
@@ -30,7 +30,9 @@ std::string map(std::string_view items) {
   return R"({"map":{)" + std::string(items) + R"(},"type":"::armarx::StringValueMapBase"})";
 }
 
-bool decodes(std::string_view json, const Type& type) { return io::parseArmarXValue(json, type).ok(); }
+bool decodes(std::string_view json, const Type& type) {
+  return json::parseArmarXValue(json, type).ok();
+}
 
 // The type names every test runs each text against.
 const std::vector<std::string>& typeNames() {
@@ -48,8 +50,8 @@ void expectNeverAcceptsWhatTheDecoderRefuses(std::string_view json) {
   for (const std::string& name : typeNames()) {
     Type type = Type::parse(name);
     ASSERT_TRUE(type.valid()) << name;
-    if (io::knownValidArmarXValue(json, type)) {
-      auto v = io::parseArmarXValue(json, type);
+    if (json::knownValidArmarXValue(json, type)) {
+      auto v = json::parseArmarXValue(json, type);
       EXPECT_TRUE(v.ok()) << "fast path accepted what the decoder refuses (" << (v.ok() ? "" : v.error().message)
                           << ")\n  as " << name << ": " << json;
     }
@@ -96,7 +98,7 @@ std::vector<std::pair<std::string, std::string>> seeds() {
 TEST(ValueCheck, AcceptsTheOrdinaryValueOfEveryKindItHandles) {
   for (const auto& [type, json] : seeds()) {
     EXPECT_TRUE(decodes(json, Type::parse(type))) << type << ": " << json;
-    EXPECT_TRUE(io::knownValidArmarXValue(json, Type::parse(type))) << type << ": " << json;
+    EXPECT_TRUE(json::knownValidArmarXValue(json, Type::parse(type))) << type << ": " << json;
   }
 }
 
@@ -116,7 +118,7 @@ TEST(ValueCheck, AcceptsMostDefaultsOfTheSamplesAndNoneTheDecoderRefuses) {
       for (const model::Parameter& p : *params) {
         for (const model::DefaultValue& d : p.defaults) {
           ++total;
-          if (io::knownValidArmarXValue(d.value, p.parsedType())) {
+          if (json::knownValidArmarXValue(d.value, p.parsedType())) {
             ++known;
             EXPECT_TRUE(decodes(d.value, p.parsedType())) << path << " " << p.name;
           }
@@ -150,7 +152,7 @@ TEST(ValueCheck, LeavesTheEdgesToTheDecoder) {
       {"Matrix", single("::armarx::MatrixFloatBase", R"({"rows":1,"cols":1,"data":[1]})")},
   };
   for (const auto& [type, json] : notKnown) {
-    EXPECT_FALSE(io::knownValidArmarXValue(json, Type::parse(type))) << type << ": " << json;
+    EXPECT_FALSE(json::knownValidArmarXValue(json, Type::parse(type))) << type << ": " << json;
     expectNeverAcceptsWhatTheDecoderRefuses(json);
   }
 }
@@ -187,7 +189,7 @@ TEST(ValueCheck, RefusesWhatTheDecoderRefuses) {
   };
   for (const auto& [type, json] : invalid) {
     EXPECT_FALSE(decodes(json, Type::parse(type))) << "decoder accepts " << type << ": " << json;
-    EXPECT_FALSE(io::knownValidArmarXValue(json, Type::parse(type))) << type << ": " << json;
+    EXPECT_FALSE(json::knownValidArmarXValue(json, Type::parse(type))) << type << ": " << json;
   }
 }
 
@@ -196,7 +198,7 @@ TEST(ValueCheck, WhiteSpaceAndExtraMembersAreAcceptedLikeTheDecoderDoes) {
                        "\"::armarx::Vector3Base\" , \"value\" : { \"x\" : 1 , \"y\" : 2 , \"z\" : 3 , "
                        "\"extra\" : [ null , { \"a\" : [ ] } , -0.5e-3 ] } } } \r\n";
   EXPECT_TRUE(decodes(spaced, Type::parse("Vector3")));
-  EXPECT_TRUE(io::knownValidArmarXValue(spaced, Type::parse("Vector3")));
+  EXPECT_TRUE(json::knownValidArmarXValue(spaced, Type::parse("Vector3")));
 }
 
 // Every text one edit away from a valid value: deleted, replaced or inserted characters, run

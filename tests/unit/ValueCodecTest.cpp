@@ -1,4 +1,4 @@
-// The ArmarX JSON encodings of parameter values (FORMAT.md "Types and values"): every type is
+// The ArmarX JSON encodings of parameter values (scc-format(5), "Types and values"): every type is
 // parsed and written, the JSON found in the real samples reads back to the values the editor
 // showed (docValue), round trips are exact, and every kind of mistake gives an error that says
 // what is wrong.
@@ -10,8 +10,8 @@
 #include <set>
 
 #include "TestSupport.h"
-#include "scc/io/ValueCodec.h"
 #include "scc/io/XmlReader.h"
+#include "scc/json/ValueCodec.h"
 #include "scc/support/Files.h"
 
 namespace scc {
@@ -30,14 +30,14 @@ Type t(std::string_view text) {
 
 // Parses ArmarX JSON that must be valid; fails the test with the codec's message otherwise.
 Value armarx(std::string_view json, std::string_view type) {
-  auto v = io::parseArmarXValue(json, t(type));
+  auto v = json::parseArmarXValue(json, t(type));
   EXPECT_TRUE(v.ok()) << (v.ok() ? "" : v.error().message) << "\n  in " << json;
   return v.ok() ? *v : Value();
 }
 
 // The error message for JSON that must be refused.
 std::string armarxError(std::string_view json, std::string_view type) {
-  auto v = io::parseArmarXValue(json, t(type));
+  auto v = json::parseArmarXValue(json, t(type));
   EXPECT_FALSE(v.ok()) << "accepted: " << json << " as " << type << " = "
                        << (v.ok() ? v->toDisplayString() : "");
   return v.ok() ? std::string() : v.error().message;
@@ -95,7 +95,7 @@ TEST(ValueCodecSamples, FramedPosition) {
   Value v = armarx(kJson, "::armarx::FramedPositionBase");
   EXPECT_EQ(v, Value(model::FramedPosition{{150, 670, 930}, {"Armar3_Base", "Armar3"}}));
   // scc writes it back exactly as the editor did.
-  EXPECT_EQ(io::encodeArmarXValue(v), kJson);
+  EXPECT_EQ(json::encodeArmarXValue(v), kJson);
 }
 
 TEST(ValueCodecSamples, Int) {
@@ -103,7 +103,7 @@ TEST(ValueCodecSamples, Int) {
       R"({"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::IntVariantData","value":50000}})";
   Value v = armarx(kJson, "::armarx::IntVariantData");
   EXPECT_EQ(v, Value(std::int32_t{50000}));
-  EXPECT_EQ(io::encodeArmarXValue(v), kJson);
+  EXPECT_EQ(json::encodeArmarXValue(v), kJson);
 }
 
 TEST(ValueCodecSamples, Bool) {
@@ -113,8 +113,8 @@ TEST(ValueCodecSamples, Bool) {
       R"({"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::BoolVariantData","value":false}})";
   EXPECT_EQ(armarx(kTrue, "::armarx::BoolVariantData"), Value(true));
   EXPECT_EQ(armarx(kFalse, "::armarx::BoolVariantData"), Value(false));
-  EXPECT_EQ(io::encodeArmarXValue(Value(true)), kTrue);
-  EXPECT_EQ(io::encodeArmarXValue(Value(false)), kFalse);
+  EXPECT_EQ(json::encodeArmarXValue(Value(true)), kTrue);
+  EXPECT_EQ(json::encodeArmarXValue(Value(false)), kFalse);
 }
 
 TEST(ValueCodecSamples, String) {
@@ -122,7 +122,7 @@ TEST(ValueCodecSamples, String) {
       R"({"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::StringVariantData","value":"Close Preshape"}})";
   Value v = armarx(kJson, "::armarx::StringVariantData");
   EXPECT_EQ(v, Value(std::string("Close Preshape")));
-  EXPECT_EQ(io::encodeArmarXValue(v), kJson);
+  EXPECT_EQ(json::encodeArmarXValue(v), kJson);
 }
 
 TEST(ValueCodecSamples, Float) {
@@ -132,7 +132,7 @@ TEST(ValueCodecSamples, Float) {
   EXPECT_EQ(v, Value(0.2618F));
   // Written with the fewest digits that read back as the same float.
   EXPECT_EQ(
-      io::encodeArmarXValue(v),
+      json::encodeArmarXValue(v),
       R"({"type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::FloatVariantData","value":0.2618}})");
 }
 
@@ -150,7 +150,7 @@ TEST(ValueCodecSamples, EveryDefaultValueOfEverySampleParsesAsItsParameterType) 
     for (const auto* list : {&state->inputs, &state->outputs, &state->locals}) {
       for (const model::Parameter& p : *list) {
         for (const model::DefaultValue& d : p.defaults) {
-          auto v = io::parseArmarXValue(d.value, p.parsedType());
+          auto v = json::parseArmarXValue(d.value, p.parsedType());
           EXPECT_TRUE(v.ok()) << path.filename() << " " << p.name << ": "
                               << (v.ok() ? "" : v.error().message);
           if (v.ok()) {
@@ -166,7 +166,7 @@ TEST(ValueCodecSamples, EveryDefaultValueOfEverySampleParsesAsItsParameterType) 
 #endif
 
 // ---------------------------------------------------------------------------------------------
-// Every FORMAT.md type: the exact encoding scc writes, and that it reads back.
+// Every type of scc-format(5): the exact encoding scc writes, and that it reads back.
 
 struct Encoding {
   const char* name;
@@ -247,7 +247,7 @@ std::vector<Encoding> encodings() {
 class ValueCodecEncoding : public ::testing::TestWithParam<Encoding> {};
 
 TEST_P(ValueCodecEncoding, WritesTheArmarXEncoding) {
-  EXPECT_EQ(io::encodeArmarXValue(GetParam().value), GetParam().armarxJson);
+  EXPECT_EQ(json::encodeArmarXValue(GetParam().value), GetParam().armarxJson);
 }
 
 TEST_P(ValueCodecEncoding, ParsesTheArmarXEncoding) {
@@ -255,24 +255,24 @@ TEST_P(ValueCodecEncoding, ParsesTheArmarXEncoding) {
 }
 
 TEST_P(ValueCodecEncoding, WritesAndParsesThePlainEncoding) {
-  EXPECT_EQ(io::encodePlainValue(GetParam().value), GetParam().plainJson);
-  auto v = io::parseAnyValue(GetParam().plainJson, t(GetParam().type));
+  EXPECT_EQ(json::encodePlainValue(GetParam().value), GetParam().plainJson);
+  auto v = json::parseAnyValue(GetParam().plainJson, t(GetParam().type));
   ASSERT_TRUE(v.ok()) << v.error().message;
   EXPECT_EQ(*v, GetParam().value);
 }
 
 TEST_P(ValueCodecEncoding, ParseAnyValueAlsoReadsTheArmarXEncoding) {
-  auto v = io::parseAnyValue(GetParam().armarxJson, t(GetParam().type));
+  auto v = json::parseAnyValue(GetParam().armarxJson, t(GetParam().type));
   ASSERT_TRUE(v.ok()) << v.error().message;
   EXPECT_EQ(*v, GetParam().value);
 }
 
 TEST_P(ValueCodecEncoding, RoundTripsThroughBothEncodings) {
   const Value& value = GetParam().value;
-  auto viaArmarX = io::parseArmarXValue(io::encodeArmarXValue(value), value.type());
+  auto viaArmarX = json::parseArmarXValue(json::encodeArmarXValue(value), value.type());
   ASSERT_TRUE(viaArmarX.ok()) << viaArmarX.error().message;
   EXPECT_EQ(*viaArmarX, value);
-  auto viaPlain = io::parseAnyValue(io::encodePlainValue(value), value.type());
+  auto viaPlain = json::parseAnyValue(json::encodePlainValue(value), value.type());
   ASSERT_TRUE(viaPlain.ok()) << viaPlain.error().message;
   EXPECT_EQ(*viaPlain, value);
 }
@@ -293,7 +293,7 @@ TEST(ValueCodec, FloatsRoundTripBitForBit) {
   for (float f : {0.1F, -0.8F, 2.33F, 1e-30F, 3.4028235e38F,
                   std::numeric_limits<float>::denorm_min(), -0.0F}) {
     Value v(f);
-    auto back = io::parseArmarXValue(io::encodeArmarXValue(v), Type::single(TypeKind::Float));
+    auto back = json::parseArmarXValue(json::encodeArmarXValue(v), Type::single(TypeKind::Float));
     ASSERT_TRUE(back.ok()) << back.error().message;
     ASSERT_NE(back->get<float>(), nullptr);
     EXPECT_EQ(std::bit_cast<std::uint32_t>(*back->get<float>()), std::bit_cast<std::uint32_t>(f))
@@ -304,7 +304,7 @@ TEST(ValueCodec, FloatsRoundTripBitForBit) {
 TEST(ValueCodec, DoublesRoundTripExactly) {
   for (double d : {0.1, 1.0 / 3.0, 1e300, -2.5e-300}) {
     auto back =
-        io::parseArmarXValue(io::encodeArmarXValue(Value(d)), Type::single(TypeKind::Double));
+        json::parseArmarXValue(json::encodeArmarXValue(Value(d)), Type::single(TypeKind::Double));
     ASSERT_TRUE(back.ok()) << back.error().message;
     EXPECT_EQ(*back, Value(d));
   }
@@ -412,9 +412,9 @@ TEST(ValueCodecErrors, MatrixDataOfTheWrongSize) {
 
 TEST(ValueCodecErrors, MatrixSizeThatWrapsAroundIsRefused) {
   // 2^32+1 must not be read as 1.
-  EXPECT_FALSE(io::parseArmarXValue(single("::armarx::MatrixFloatBase",
-                                           R"({"rows":4294967297,"cols":1,"data":[1]})"),
-                                    t("Matrix"))
+  EXPECT_FALSE(json::parseArmarXValue(single("::armarx::MatrixFloatBase",
+                                             R"({"rows":4294967297,"cols":1,"data":[1]})"),
+                                      t("Matrix"))
                    .ok());
 }
 
@@ -471,7 +471,7 @@ TEST(ValueCodecErrors, MissingVariant) {
 }
 
 TEST(ValueCodecErrors, UnknownParameterType) {
-  auto v = io::parseArmarXValue("5", Type{});
+  auto v = json::parseArmarXValue("5", Type{});
   ASSERT_FALSE(v.ok());
   EXPECT_EQ(v.error().message, "unknown type");
 }
@@ -486,7 +486,7 @@ TEST(ValueCodecErrors, InvalidJsonGivesTheByteOffset) {
                         Case{R"({"x":tru})", 8},      // the '}' that breaks the literal
                         Case{"[1,2", 4},              // the end of the text
                         Case{"", 0}}) {
-    auto v = io::parseArmarXValue(c.json, t("int"));
+    auto v = json::parseArmarXValue(c.json, t("int"));
     ASSERT_FALSE(v.ok()) << c.json;
     EXPECT_THAT(v.error().message, HasSubstr("invalid JSON")) << c.json;
     EXPECT_EQ(v.error().offset, c.offset) << c.json << ": " << v.error().message;
@@ -497,18 +497,18 @@ TEST(ValueCodecErrors, NumberBeyondADoubleIsInvalidJson) {
   // Found by tests/fuzz: nlohmann-json reports 1e400 as out_of_range, not as a parse error, and
   // scc validate ended with an internal error instead of a diagnostic.
   std::string json = single("::armarx::DoubleVariantData", "1e400");
-  auto v = io::parseArmarXValue(json, t("double"));
+  auto v = json::parseArmarXValue(json, t("double"));
   ASSERT_FALSE(v.ok());
   EXPECT_THAT(v.error().message, HasSubstr("invalid JSON: the number 1e400 is out of range"));
   EXPECT_EQ(v.error().offset, json.find("1e400"));
-  auto plain = io::parseAnyValue("[1, -1e400]", t("List(double)"));
+  auto plain = json::parseAnyValue("[1, -1e400]", t("List(double)"));
   ASSERT_FALSE(plain.ok());
   EXPECT_THAT(plain.error().message, HasSubstr("-1e400"));
   EXPECT_EQ(plain.error().offset, 4U);
 }
 
 TEST(ValueCodecErrors, TrailingGarbageIsInvalidJson) {
-  auto v = io::parseArmarXValue(single("::armarx::IntVariantData", "1") + "}", t("int"));
+  auto v = json::parseArmarXValue(single("::armarx::IntVariantData", "1") + "}", t("int"));
   ASSERT_FALSE(v.ok());
   EXPECT_THAT(v.error().message, HasSubstr("invalid JSON"));
 }
@@ -517,47 +517,47 @@ TEST(ValueCodecErrors, TrailingGarbageIsInvalidJson) {
 // The plain form (command line, results).
 
 TEST(ValueCodecPlain, Scalars) {
-  EXPECT_EQ(*io::parseAnyValue("5", t("int")), Value(std::int32_t{5}));
-  EXPECT_EQ(*io::parseAnyValue("5", t("double")), Value(5.0));
-  EXPECT_EQ(*io::parseAnyValue("\"text\"", t("string")), Value(std::string("text")));
-  EXPECT_EQ(*io::parseAnyValue("false", t("bool")), Value(false));
+  EXPECT_EQ(*json::parseAnyValue("5", t("int")), Value(std::int32_t{5}));
+  EXPECT_EQ(*json::parseAnyValue("5", t("double")), Value(5.0));
+  EXPECT_EQ(*json::parseAnyValue("\"text\"", t("string")), Value(std::string("text")));
+  EXPECT_EQ(*json::parseAnyValue("false", t("bool")), Value(false));
 }
 
 TEST(ValueCodecPlain, ListAndMap) {
-  auto list = io::parseAnyValue(R"([{"x":1,"y":2,"z":3}])", t("List(Vector3)"));
+  auto list = json::parseAnyValue(R"([{"x":1,"y":2,"z":3}])", t("List(Vector3)"));
   ASSERT_TRUE(list.ok()) << list.error().message;
   EXPECT_EQ(*list, Value(model::ValueList{TypeKind::Vector3, {Value(model::Vector3{1, 2, 3})}}));
-  auto map = io::parseAnyValue(R"({"Elbow L": -0.8})", t("Map(float)"));
+  auto map = json::parseAnyValue(R"({"Elbow L": -0.8})", t("Map(float)"));
   ASSERT_TRUE(map.ok()) << map.error().message;
   EXPECT_EQ(*map, Value(model::ValueMap{TypeKind::Float, {{"Elbow L", Value(-0.8F)}}}));
 }
 
 TEST(ValueCodecPlain, TypeMismatches) {
-  auto v = io::parseAnyValue("1.5", t("int"));
+  auto v = json::parseAnyValue("1.5", t("int"));
   ASSERT_FALSE(v.ok());
   EXPECT_THAT(v.error().message, HasSubstr("expected an integer"));
-  v = io::parseAnyValue("{\"x\":1}", t("List(int)"));
+  v = json::parseAnyValue("{\"x\":1}", t("List(int)"));
   ASSERT_FALSE(v.ok());
   EXPECT_THAT(v.error().message, HasSubstr("expected a JSON array for List(int), found an object"));
-  v = io::parseAnyValue("[1]", t("Map(int)"));
+  v = json::parseAnyValue("[1]", t("Map(int)"));
   ASSERT_FALSE(v.ok());
   EXPECT_THAT(v.error().message, HasSubstr("expected a JSON object for Map(int), found an array"));
-  v = io::parseAnyValue(R"({"x":1,"y":2})", t("Vector3"));
+  v = json::parseAnyValue(R"({"x":1,"y":2})", t("Vector3"));
   ASSERT_FALSE(v.ok());
   EXPECT_THAT(v.error().message, HasSubstr("no \"z\""));
 }
 
 TEST(ValueCodecPlain, WrongListElementIsNamedByIndex) {
-  auto v = io::parseAnyValue(R"([1, 2, "three"])", t("List(int)"));
+  auto v = json::parseAnyValue(R"([1, 2, "three"])", t("List(int)"));
   ASSERT_FALSE(v.ok());
   EXPECT_THAT(v.error().message, HasSubstr("element 2: "));
-  v = io::parseAnyValue(R"({"a": 1, "b": true})", t("Map(int)"));
+  v = json::parseAnyValue(R"({"a": 1, "b": true})", t("Map(int)"));
   ASSERT_FALSE(v.ok());
   EXPECT_THAT(v.error().message, HasSubstr("key 'b': "));
 }
 
 TEST(ValueCodecPlain, InvalidJsonGivesTheByteOffset) {
-  auto v = io::parseAnyValue("[1, 2,, 3]", t("List(int)"));
+  auto v = json::parseAnyValue("[1, 2,, 3]", t("List(int)"));
   ASSERT_FALSE(v.ok());
   EXPECT_THAT(v.error().message, HasSubstr("invalid JSON"));
   EXPECT_EQ(v.error().offset, 6U);

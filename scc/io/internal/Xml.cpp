@@ -82,7 +82,7 @@ void onParserError(void* userData, xmlErrorPtr error) {
 
 // "UTF-16" or "UTF-32" if the text is in one of them (a byte order mark, or the "<" of the
 // first tag as a wide character). libxml2 would read it, but scc's locations, carets and
-// rewrites all work on the bytes as UTF-8, and FORMAT.md says the files are UTF-8.
+// rewrites all work on the bytes as UTF-8, and scc-format(5) says the files are UTF-8.
 std::string_view wideEncoding(std::string_view text) {
   auto begins = [&](std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; };
   using namespace std::string_view_literals;

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The layering of ARCHITECTURE.md, checked: every `#include "scc/<layer>/..."` and
-`#include "sim_ode/..."` in the product's sources goes to a layer its own layer may use. A
+`#include "tools/..."` in the product's sources goes to a layer its own layer may use. A
 forbidden edge fails the test, naming the file, the line and the rule; a source folder that the
 table does not know fails too, so that a new layer gets its row.
 
@@ -12,31 +12,33 @@ import sys
 
 # What each layer may include besides itself (ARCHITECTURE.md, "Layers").
 BASE = {"support"}
+RUNTIME = BASE | {"model", "json", "runtime", "runtime/components", "runtime/observers"}
 ALLOWED = {
     "support": set(),
     "model": BASE,
+    "json": BASE | {"model"},
     "io": BASE | {"model"},
     "resolve": BASE | {"model", "io"},
-    "check": BASE | {"model", "io", "resolve"},
-    "gen": BASE | {"model", "io", "resolve"},
+    "check": BASE | {"model", "json", "io", "resolve"},
+    "gen": BASE | {"model", "json", "io", "resolve"},
     "clone": BASE | {"model", "io", "resolve"},
     "tooling": BASE,
-    "runtime": BASE | {"model", "io", "resolve"},
-    "runtime/components": BASE | {"model", "runtime"},
-    "runtime/observers": BASE | {"model", "runtime", "runtime/components"},
-    "runtime/ice": BASE | {"model", "io", "resolve", "runtime", "runtime/components", "runtime/observers"},
-    "sim_ode": BASE | {"model", "runtime", "runtime/components", "runtime/observers"},
+    "runtime": BASE | {"model", "json"},
+    "runtime/components": BASE | {"model", "json", "runtime"},
+    "runtime/observers": BASE | {"model", "json", "runtime", "runtime/components"},
+    "wire": RUNTIME,
+    "sim": RUNTIME,
+    "launch": RUNTIME | {"io", "resolve", "check", "wire", "sim"},
     # The programs: every layer, and the Clang library only through its loader's interface.
-    "cli": BASE | {"model", "io", "resolve", "check", "gen", "clone", "tooling", "runtime",
-                   "runtime/components", "runtime/observers", "runtime/ice", "sim_ode"},
+    "tools": RUNTIME | {"io", "resolve", "check", "gen", "clone", "tooling", "wire", "sim", "launch"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"((?:scc/)?(?:[a-z_]+/)*)[A-Za-z0-9_.]+\.h"')
 
 
 def layer_of_include(path):
     parts = path.rstrip("/").split("/")
-    if parts[0] == "sim_ode":
-        return "sim_ode"
+    if parts[0] == "tools":
+        return "tools"
     if parts[0] != "scc" or len(parts) < 2:
         return None
     if parts[1] == "runtime" and len(parts) > 2:
@@ -47,7 +49,7 @@ def layer_of_include(path):
 def main(src):
     bad = []
     files = 0
-    roots = [os.path.join(src, "scc"), os.path.join(src, "sim_ode")]
+    roots = [os.path.join(src, "scc"), os.path.join(src, "tools")]
     for root in roots:
         for folder, _, names in os.walk(root):
             rel = os.path.relpath(folder, src)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """SIGINT, SIGTERM, SIGHUP and SIGQUIT end `scc run` at once in the phases around the chart's own
-run (issue 17): while a FIFO given as --trace waits for a reader, while the offerers start (an
+run: while a FIFO given as --trace waits for a reader, while the offerers start (an
 SCC_OFFERER wrapper that never registers, and does not exec), and while a FIFO given as --result
 waits for a reader. Each ends with exit 3 and a message naming the phase, within 100 ms of the
 signal (checked at 1 s, so that a loaded machine does not fail it), and leaves no process of the

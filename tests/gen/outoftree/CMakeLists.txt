@@ -1,5 +1,6 @@
 # A user's project outside scc's source tree, built against an installed scc. It sets no C++
-# standard and no include path: find_package(scc) brings them (README "A project of your own").
+# standard and no include path: find_package(scc) brings them (README, "Writing a state in C++",
+# "4. Building the plugin").
 cmake_minimum_required(VERSION 3.25)
 project(GreeterProject LANGUAGES CXX)
 find_package(scc 0.1 CONFIG REQUIRED)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # An offerer inherits nothing of scc run but stdin, stdout and stderr (no trace file, no
 # listening socket, no pipe of Ice's), and an SCC_OFFERER wrapper that does not exec leaves no
-# offerer behind: scc run stops the offerer's whole process group (issue 17).
+# offerer behind: scc run stops the offerer's whole process group.
 # usage: offerer-hygiene.sh SCC SCC-OFFERER PLUGIN DATA
 source "$(dirname "$0")/lib.sh"
 plugin=$3 group=$4/IceTests/source/IceTests/statecharts/IceMainGroup/IceMainGroup.scgxml

@@ -1,0 +1,138 @@
+#include "scc/wire/OffererServant.h"
+
+#include "scc/wire/IceValues.h"
+
+namespace scc::wire {
+
+OffererServant::OffererServant(std::string group, std::vector<std::string> publicStates,
+                               runtime::VisitRunner& runner)
+    : group_(std::move(group)), states_(std::move(publicStates)), runner_(runner) {}
+
+void OffererServant::enter(long long visit, std::string state, Params inputs,
+                           std::shared_ptr<VisitCallbackPrx> callback,
+                           const Ice::Current& current) {
+  Ice::Connection* con = current.con.get();
+  auto reply =
+      callback->ice_fixed(current.con);  // bidirectional: back over the caller's connection
+  {
+    std::unique_lock lock(mutex_);
+    resumed_.wait(lock, [this] { return !suspended_; });
+    auto [it, fresh] = callers_.try_emplace(con);
+    if (fresh) {
+      current.con->setCloseCallback(
+          [this](const std::shared_ptr<Ice::Connection>& c) { callerGone(c.get()); });
+    }
+    if (it->second.brokenEarly.erase(visit) != 0) return;
+    it->second.visits[visit] = kStarting;
+  }
+  std::string error;
+  runtime::RemoteStates::Parameters values = decodeParams(inputs, error);
+  auto communicator = current.adapter->getCommunicator();
+  auto done = [this, con, visit, reply, communicator, state](
+                  const std::string& event, runtime::RemoteStates::Parameters outputs,
+                  const std::string& reason) {
+    visitEnded(con, visit);
+    Params encoded = encodeParams(outputs);
+    if (auto tooLarge = overMessageLimit(encoded, *communicator,
+                                         "the outputs of state '" + group_ + "::" + state + "'")) {
+      reply->finishedAsync(visit, "Failure", {}, *tooLarge, nullptr, [](std::exception_ptr) {});
+      return;
+    }
+    reply->finishedAsync(visit, event, encoded, reason, nullptr, [](std::exception_ptr) {});
+  };
+  if (!error.empty()) {
+    done("Failure", {}, "state '" + group_ + "::" + state + "': bad input: " + error);
+    return;
+  }
+  std::uint64_t handle = runner_.enter(group_, state, values, done);
+  bool breakNow = false;
+  {
+    std::lock_guard lock(mutex_);
+    auto c = callers_.find(con);
+    if (c == callers_.end()) {
+      breakNow = true;  // the caller went away while it started
+    } else if (auto v = c->second.visits.find(visit); v != c->second.visits.end()) {
+      if (c->second.brokenEarly.erase(visit) != 0) {
+        c->second.visits.erase(v);
+        breakNow = true;
+      } else {
+        v->second = handle;
+      }
+    }
+  }
+  if (breakNow) runner_.breakVisit(handle);
+}
+
+void OffererServant::visitEnded(Ice::Connection* con, long long visit) {
+  std::lock_guard lock(mutex_);
+  auto c = callers_.find(con);
+  if (c != callers_.end()) c->second.visits.erase(visit);
+}
+
+void OffererServant::breakVisit(long long visit, const Ice::Current& current) {
+  std::uint64_t handle = kStarting;
+  {
+    std::lock_guard lock(mutex_);
+    Caller& c = callers_[current.con.get()];
+    auto v = c.visits.find(visit);
+    if (v == c.visits.end() || v->second == kStarting) {
+      // Not started yet (or starting): enter() sees this and breaks it itself. A visit that
+      // already ended leaves a stale id here, bounded by the caller's breaks of ended visits.
+      if (v != c.visits.end() || c.brokenEarly.size() < 4096) c.brokenEarly.insert(visit);
+      return;
+    }
+    handle = v->second;
+    c.visits.erase(v);
+  }
+  runner_.breakVisit(handle);
+}
+
+bool OffererServant::sendEvent(long long visit, std::string event, Params params,
+                               const Ice::Current& current) {
+  std::uint64_t handle = kStarting;
+  {
+    std::lock_guard lock(mutex_);
+    auto c = callers_.find(current.con.get());
+    if (c == callers_.end()) return false;
+    auto v = c->second.visits.find(visit);
+    if (v == c->second.visits.end() || v->second == kStarting) return false;
+    handle = v->second;
+  }
+  std::string error;
+  auto values = decodeParams(params, error);
+  if (!error.empty()) return false;
+  return runner_.post(handle, event, std::move(values));
+}
+
+void OffererServant::callerGone(Ice::Connection* con) {
+  std::vector<std::uint64_t> handles;
+  {
+    std::lock_guard lock(mutex_);
+    auto c = callers_.find(con);
+    if (c == callers_.end()) return;
+    for (const auto& [visit, handle] : c->second.visits) {
+      if (handle != kStarting) handles.push_back(handle);
+    }
+    callers_.erase(c);
+  }
+  for (std::uint64_t h : handles)
+    runner_.breakVisit(h);
+}
+
+void OffererServant::setSuspended(bool suspended) {
+  {
+    std::lock_guard lock(mutex_);
+    suspended_ = suspended;
+  }
+  resumed_.notify_all();
+}
+
+std::size_t OffererServant::activeVisits() const {
+  std::lock_guard lock(mutex_);
+  std::size_t n = 0;
+  for (const auto& [con, c] : callers_)
+    n += c.visits.size();
+  return n;
+}
+
+}  // namespace scc::wire

@@ -1,0 +1,113 @@
+#include "tools/CloneCode.h"
+
+#include "scc/support/Files.h"
+#include "tools/GroupCompileFlags.h"
+#include "tools/ToolingLoader.h"
+
+namespace scc::tools {
+namespace fs = std::filesystem;
+
+namespace {
+
+SourceLoc fileLoc(Session& session, const fs::path& path) {
+  return {session.sources.addPath(path.string()), 0, 0, 0};
+}
+
+void fillCopy(Session& session, const model::Group& original, clone::OutputFile& f) {
+  std::string error;
+  auto text = readFile(f.source, error);
+  if (!text) {
+    session.diags.report(Rule::IoUnreadable, fileLoc(session, f.source), error);
+    return;
+  }
+  f.contents = std::move(*text);
+  if (f.contents.find(original.name) != std::string::npos) {
+    session.diags.report(
+        Rule::CloneFileCopied, fileLoc(session, f.source),
+        "this file names group '" + original.name +
+            "'; it is not C++, so scc clone copies it unchanged: check it in the clone");
+  }
+}
+
+// Every group whose references change: the one being cloned first, then the others.
+std::vector<tooling::GroupRename> renamesFor(const clone::ClonePlan& plan,
+                                             const clone::PlannedGroup& self) {
+  std::vector<tooling::GroupRename> out{{self.name, self.newName}};
+  for (const clone::PlannedGroup& p : plan.groups) {
+    if (&p != &self && p.action != clone::Action::Leave) out.push_back({p.name, p.newName});
+  }
+  return out;
+}
+
+// What the rewriting of one group's code needs; its headers are generated into `scratch`.
+std::optional<tooling::RewriteJob> jobFor(Session& session, const clone::ClonePlan& plan,
+                                          const clone::ClonedGroup& c,
+                                          const std::vector<clone::OutputFile*>& code,
+                                          const fs::path& scratch) {
+  const model::Group& original = *c.planned->group;
+  auto flags = groupCompileFlags(session, original, scratch);
+  if (!flags) return std::nullopt;
+  tooling::RewriteJob job;
+  job.groupDir = fs::absolute(original.dir);  // Clang runs each file in its own folder
+  job.compileArgs = *flags;
+  job.renames = renamesFor(plan, *c.planned);
+  for (const clone::OutputFile* f : code) {
+    job.files.push_back(fs::absolute(f->source));
+    job.renamedFiles[f->source.filename().string()] = f->path.filename().string();
+  }
+  job.renamedFiles[original.name + "StatechartContext.generated.h"] =
+      c.group.name + "StatechartContext.generated.h";
+  return job;
+}
+
+bool loadedTooling(Session& session, const clone::ClonedGroup& c,
+                   const std::vector<clone::OutputFile*>& code, tooling::Tooling*& tool) {
+  if (tool != nullptr) return true;
+  std::string error;
+  tool = loadTooling(error);
+  if (tool != nullptr) return true;
+  session.diags
+      .report(Rule::CloneNoTooling, fileLoc(session, code.front()->source),
+              "group '" + c.planned->group->name +
+                  "' has C++ user code, which scc clone rewrites with Clang, but " + error)
+      .note("build scc with SCC_WITH_TOOLING=ON (Debian: libclang-19-dev, llvm-19-dev)");
+  return false;
+}
+
+}  // namespace
+
+void fillCodeAndCopies(Session& session, const clone::ClonePlan& plan,
+                       std::vector<clone::ClonedGroup>& clones, unsigned threads) {
+  // All groups' code is rewritten in one go: one precompiled header, all threads busy.
+  tooling::Tooling* tool = nullptr;
+  TempDir scratch;
+  std::vector<tooling::RewriteJob> jobs;
+  std::vector<std::vector<clone::OutputFile*>> codeOfJob;
+  for (clone::ClonedGroup& c : clones) {
+    std::vector<clone::OutputFile*> code;
+    for (clone::OutputFile& f : c.files) {
+      if (f.kind == clone::FileKind::Copy) fillCopy(session, *c.planned->group, f);
+      if (f.kind == clone::FileKind::Code) code.push_back(&f);
+    }
+    if (code.empty() || !loadedTooling(session, c, code, tool)) continue;
+    if (auto job = jobFor(session, plan, c, code, scratch.path())) {
+      jobs.push_back(std::move(*job));
+      codeOfJob.push_back(std::move(code));
+    }
+  }
+  if (jobs.empty()) return;
+  tooling::RewriteOptions options;
+  options.threads = threads;
+  options.sharedHeaders = {kSharedHeader};
+  options.sharedArgs = sharedCompileFlags();
+  options.scratchDir = scratch.path();
+  auto texts = tool->rewrite(jobs, options, session.sources, session.diags);
+  for (const auto& code : codeOfJob) {
+    for (clone::OutputFile* f : code) {
+      auto it = texts.find(fs::absolute(f->source));
+      if (it != texts.end()) f->contents = it->second;
+    }
+  }
+}
+
+}  // namespace scc::tools

@@ -1,0 +1,18 @@
+#pragma once
+// The files of a cloned group that are not statechart XML: C++ user code, rewritten with
+// scc's libtooling library (names the code uses, not text that merely contains them), and
+// other files, copied as they are.
+#include <vector>
+
+#include "scc/clone/ClonePlan.h"
+#include "scc/clone/GroupCloner.h"
+#include "tools/Session.h"
+
+namespace scc::tools {
+
+// Fills the contents of every Code and Copy file of the clones; problems are reported.
+// `threads`: how many C++ files are parsed at once.
+void fillCodeAndCopies(Session& session, const clone::ClonePlan& plan,
+                       std::vector<clone::ClonedGroup>& clones, unsigned threads);
+
+}  // namespace scc::tools

@@ -1,0 +1,189 @@
+// scc generate: typed C++ wrappers, user-code skeletons and the plugin entry of groups.
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <thread>
+
+#include "scc/check/Validator.h"
+#include "scc/gen/GroupGenerator.h"
+#include "scc/support/Files.h"
+#include "scc/support/OutputFolder.h"
+#include "tools/Commands.h"
+#include "tools/Session.h"
+
+namespace scc::tools {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct WriteCounts {
+  std::atomic<int> written{0};
+  std::atomic<int> unchanged{0};
+};
+
+bool writeInside(const OutputFolder& folder, const gen::GeneratedFile& file, Session& session,
+                 bool neverOverwrite, WriteCounts& counts) {
+  fs::path dest = folder.root() / file.path;
+  auto where = [&] { return SourceLoc{session.sources.addPath(dest.string()), 0, 0, 0}; };
+  if (!folder.admits(dest)) {
+    session.diags.report(Rule::GenerateOutsideOutput, where(),
+                         "refusing to write outside '" + folder.root().string() + "'");
+    return false;
+  }
+  std::error_code ec;
+  if (neverOverwrite && fs::exists(dest, ec)) return true;  // the user's file: never touched
+  std::string error;
+  bool wrote = false;
+  if (!writeFileIfChanged(dest, file.contents, error, &wrote)) {
+    session.diags.report(Rule::GenerateWriteFailed, where(), error);
+    return false;
+  }
+  (wrote ? counts.written : counts.unchanged)++;
+  if (wrote && neverOverwrite)
+    std::cerr << "scc generate: wrote skeleton " << dest.string() << '\n';
+  return true;
+}
+
+std::string escapeMake(const std::string& path) {
+  std::string out;
+  for (char c : path) {
+    if (c == ' ' || c == '#' || c == ':') out += '\\';
+    if (c == '$') out += '$';
+    out += c;
+  }
+  return out;
+}
+
+// "<first output>: <every XML file the group's code depends on>": Ninja and CMake need one
+// target per depfile; the other outputs are written by the same command.
+void writeDepfile(const std::string& path, const fs::path& outDir,
+                  const std::vector<const model::Group*>& groups, Session& session) {
+  std::string rule;
+  for (const model::Group* g : groups) {
+    if (rule.empty())
+      rule =
+          escapeMake(fs::absolute(outDir / g->name / (g->name + "Plugin.generated.cpp")).string()) +
+          ":";
+    for (const fs::path& p : gen::generationInputs(session.workspace, *g))
+      rule += " " + escapeMake(fs::absolute(p).string());
+  }
+  std::string error;
+  if (!writeFileIfChanged(path, rule + "\n", error)) {
+    session.diags.report(Rule::GenerateWriteFailed,
+                         SourceLoc{session.sources.addPath(path), 0, 0, 0}, error);
+  }
+}
+
+}  // namespace
+
+int runGenerate(const GenerateOptions& options) {
+  Session session(options.diagnostics);
+  // The generated code of a group does not depend on the groups its RemoteStates name, so an
+  // unresolved one is no reason to stop (it still stops scc run).
+  session.diags.overrideSeverity(Rule::RemoteGroupUnresolved, Severity::Warning);
+  if (options.skeletons && options.groupFiles.size() != 1) {
+    std::cerr << "scc generate: --skeletons takes exactly one GROUPFILE\n";
+    return kExitUsage;
+  }
+  std::vector<fs::path> roots;
+  for (const std::string& f : options.groupFiles) {
+    std::error_code ec;
+    if (!fs::is_regular_file(f, ec)) {
+      std::cerr << "scc generate: '" << f << "' is not a group file\n";
+      return kExitUsage;
+    }
+    roots.push_back(resolve::packageRootOf(f));
+  }
+  session.setUpPackagePath(options.paths, roots);
+  session.workspace.load();
+  std::vector<const model::Group*> groups;
+  std::map<fs::path, const model::Group*> byFile;  // one canonical path per group, not per argument
+  for (const auto& g : session.workspace.groups())
+    byFile.emplace(fs::weakly_canonical(g->file), g.get());
+  for (const std::string& f : options.groupFiles) {
+    auto it = byFile.find(fs::weakly_canonical(f));
+    if (it == byFile.end()) return session.finish() == kExitOk ? kExitUsage : kExitDiagnostics;
+    groups.push_back(it->second);
+  }
+  // Only what the generated code depends on: scc validate (and scc run) check the rest.
+  check::ValidateOptions checks;
+  checks.generatedCodeOnly = true;
+  check::validate(session.workspace, groups, checks);
+  if (session.diags.hasErrors()) return session.finish();
+
+  if (options.listInputs) {
+    for (const model::Group* g : groups) {
+      for (const fs::path& p : gen::generationInputs(session.workspace, *g))
+        std::cout << p.string() << '\n';
+    }
+    return session.finish();
+  }
+
+  fs::path templatesDir =
+      options.templates ? fs::path(*options.templates) : gen::defaultTemplatesDir();
+  auto templates = gen::TemplateSet::load(templatesDir, session.sources, session.diags);
+  if (!templates) return session.finish();
+
+  fs::path outDir = options.outDir;
+  const OutputFolder output(outDir);
+  std::optional<OutputFolder> skeletonFolder;
+  if (options.skeletons) skeletonFolder.emplace(*options.skeletons);
+  WriteCounts counts;
+  auto generate = [&](const model::Group& g, const gen::TemplateSet& set) {
+    fs::path userCode = options.skeletons
+                            ? fs::path(*options.skeletons)
+                            : (options.userCode ? fs::path(*options.userCode) : g.dir);
+    if (skeletonFolder && !options.listOutputs) {
+      for (const gen::GeneratedFile& f : gen::skeletonFiles(g, set))
+        writeInside(*skeletonFolder, f, session, true, counts);
+    }
+    auto files = gen::generateGroup(session.workspace, g, userCode, set, session.diags);
+    if (!files) return;
+    for (const gen::GeneratedFile& f : *files) {
+      if (options.listOutputs) {
+        std::cout << (outDir / f.path).string() << '\n';
+      } else {
+        writeInside(output, f, session, false, counts);
+      }
+    }
+  };
+  // Groups are independent: rendered and written on every core (kainjow's templates are not
+  // documented as thread-safe, so each thread renders with its own copy). Diagnostics are
+  // sorted when printed, so the output does not depend on the order.
+  unsigned threads = std::min<unsigned>(std::max(1U, std::thread::hardware_concurrency()),
+                                        static_cast<unsigned>(groups.size()));
+  if (options.listOutputs || threads < 2) {
+    for (const model::Group* g : groups)
+      generate(*g, *templates);
+  } else {
+    std::vector<std::unique_ptr<gen::TemplateSet>> sets;
+    for (unsigned t = 1; t < threads; ++t) {
+      sets.push_back(gen::TemplateSet::load(templatesDir, session.sources, session.diags));
+      if (!sets.back()) return session.finish();  // the files changed since the first load
+    }
+    std::atomic<std::size_t> next{0};
+    auto work = [&](const gen::TemplateSet& set) {
+      for (std::size_t k = next++; k < groups.size(); k = next++)
+        generate(*groups[k], set);
+    };
+    std::vector<std::thread> pool;
+    for (const auto& set : sets)
+      pool.emplace_back(work, std::cref(*set));
+    work(*templates);
+    for (std::thread& t : pool)
+      t.join();
+  }
+  if (options.depfile && !options.listOutputs && !session.diags.hasErrors())
+    writeDepfile(*options.depfile, outDir, groups, session);
+  int status = session.finish();
+  if (!options.listOutputs && status == kExitOk) {
+    std::cerr << "scc generate: " << counts.written << " written, " << counts.unchanged
+              << " unchanged\n";
+  }
+  return status;
+}
+
+}  // namespace scc::tools
