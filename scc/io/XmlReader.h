@@ -10,6 +10,7 @@
 #include "scc/model/Group.h"
 #include "scc/model/ProfileTree.h"
 #include "scc/model/State.h"
+#include "scc/model/StatechartTest.h"
 #include "scc/support/DiagnosticEngine.h"
 
 namespace scc::io {
@@ -36,6 +37,11 @@ std::unique_ptr<model::Group> readGroup(FileId file, const SourceManager& source
 // Adds the file's profiles to `tree`; false on error.
 bool readProfiles(FileId file, const SourceManager& sources, DiagnosticEngine& diags,
                   model::ProfileTree& tree);
+
+// A test file of scc test (*.sctest.xml, schemas/test.xsd); nullopt when it is not one. An
+// input or expectation given twice in a test is reported (SCC5007).
+std::optional<model::StatechartTestFile> readTests(FileId file, const SourceManager& sources,
+                                                   DiagnosticEngine& diags);
 
 // The root element's name without reporting anything; nullopt if the text is not XML.
 std::optional<std::string> rootElementName(FileId file, const SourceManager& sources);

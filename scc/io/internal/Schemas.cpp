@@ -14,14 +14,20 @@ namespace scc::io::detail {
 extern const std::string_view kSchema_group;
 extern const std::string_view kSchema_state;
 extern const std::string_view kSchema_profiles;
+extern const std::string_view kSchema_test;
 
 namespace {
 
 std::string_view schemaText(SchemaKind kind) {
   switch (kind) {
-    case SchemaKind::Group: return kSchema_group;
-    case SchemaKind::State: return kSchema_state;
-    case SchemaKind::Profiles: return kSchema_profiles;
+    case SchemaKind::Group:
+      return kSchema_group;
+    case SchemaKind::State:
+      return kSchema_state;
+    case SchemaKind::Profiles:
+      return kSchema_profiles;
+    case SchemaKind::Tests:
+      return kSchema_test;
   }
   return kSchema_state;
 }
@@ -29,12 +35,13 @@ std::string_view schemaText(SchemaKind kind) {
 // Compiled once per process; a compiled xmlSchema is read-only during validation and can be
 // shared by threads, each with its own validation context.
 xmlSchemaPtr compiledSchema(SchemaKind kind) {
-  static std::array<xmlSchemaPtr, 3> schemas{};
-  static std::array<std::once_flag, 3> once;
+  static std::array<xmlSchemaPtr, 4> schemas{};
+  static std::array<std::once_flag, 4> once;
   auto index = static_cast<std::size_t>(kind);
   std::call_once(once[index], [&] {
     std::string_view text = schemaText(kind);
-    xmlSchemaParserCtxtPtr parser = xmlSchemaNewMemParserCtxt(text.data(), static_cast<int>(text.size()));
+    xmlSchemaParserCtxtPtr parser =
+        xmlSchemaNewMemParserCtxt(text.data(), static_cast<int>(text.size()));
     schemas[index] = xmlSchemaParse(parser);
     xmlSchemaFreeParserCtxt(parser);
   });
@@ -52,7 +59,8 @@ constexpr int kMaxSchemaErrorsPerFile = 20;
 
 std::string schemaMessage(const char* raw) {
   std::string m = raw != nullptr ? raw : "schema violation";
-  while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
+  while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
+    m.pop_back();
   // "Element 'Foo': ..." -> "<Foo>: ..." and "Element 'Foo', attribute 'bar': ..." ->
   // "<Foo> attribute 'bar': ...". The element's name ends at the first quote after it: the
   // first "': " would be the attribute's end in the second form.
@@ -83,14 +91,17 @@ void onSchemaError(void* userData, xmlErrorPtr error) {
 }  // namespace
 
 void compileSchemas() {
-  for (SchemaKind kind : {SchemaKind::Group, SchemaKind::State, SchemaKind::Profiles}) compiledSchema(kind);
+  for (SchemaKind kind :
+       {SchemaKind::Group, SchemaKind::State, SchemaKind::Profiles, SchemaKind::Tests})
+    compiledSchema(kind);
 }
 
 bool validateSchema(xmlDoc* doc, SchemaKind kind, FileId file, const SourceManager& sources,
                     DiagnosticEngine& diags) {
   xmlSchemaPtr schema = compiledSchema(kind);
   if (schema == nullptr) {
-    diags.report(Rule::SchemaViolation, SourceLoc{file, 0, 0, 0}, "internal error: scc's embedded schema does not compile");
+    diags.report(Rule::SchemaViolation, SourceLoc{file, 0, 0, 0},
+                 "internal error: scc's embedded schema does not compile");
     return false;
   }
   xmlSchemaValidCtxtPtr vctxt = xmlSchemaNewValidCtxt(schema);
@@ -100,7 +111,8 @@ bool validateSchema(xmlDoc* doc, SchemaKind kind, FileId file, const SourceManag
   xmlSchemaFreeValidCtxt(vctxt);
   if (vc.count > kMaxSchemaErrorsPerFile) {
     diags.report(Rule::SchemaViolation, SourceLoc{file, 0, 0, 0},
-                 std::to_string(vc.count - kMaxSchemaErrorsPerFile) + " more schema violations in this file not shown");
+                 std::to_string(vc.count - kMaxSchemaErrorsPerFile) +
+                     " more schema violations in this file not shown");
   }
   return rc == 0;
 }

@@ -6,7 +6,7 @@
 
 namespace scc::io::detail {
 
-enum class SchemaKind { Group, State, Profiles };
+enum class SchemaKind { Group, State, Profiles, Tests };
 
 // Compiles every embedded schema now (each is compiled once per process, on first use).
 void compileSchemas();
