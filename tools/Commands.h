@@ -96,4 +96,18 @@ struct LintOptions {
 };
 int runLint(const LintOptions& options);
 
+// scc test (TestCommand.cpp): runs the tests of *.sctest.xml files, each as a scc run.
+struct TestOptions {
+  PackagePathOptions paths;
+  DiagnosticOptions diagnostics;
+  std::optional<std::string> junit;      // --junit FILE.xml
+  unsigned jobs = 0;                     // -j: tests at once (0: one per core)
+  long timeoutMs = 60000;                // --timeout-ms: for tests without a timeoutMs
+  long killAfterMs = 10000;              // --kill-after-ms: the hard deadline's margin
+  std::vector<std::string> pluginPaths;  // --plugin-path DIR, passed on
+  bool outputOnFailure = false;          // print a failed run's output
+  std::vector<std::string> inputs;       // TEST.xml|DIR...
+};
+int runTest(const TestOptions& options);
+
 }  // namespace scc::tools

@@ -39,6 +39,18 @@ void addDiagnostics(CLI::App& app, DiagnosticOptions& o, bool withWerror) {
     app.add_flag("--Werror", o.werror, "Treat warnings as errors (also spelt -Werror)");
 }
 
+// CLI11's PositiveNumber names its range with DBL_MAX written out (309 digits).
+CLI::Validator positiveMilliseconds() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        long ms = 0;
+        return CLI::detail::lexical_cast(text, ms) && ms > 0
+                   ? std::string()
+                   : "must be a whole number of milliseconds above 0, got " + text;
+      },
+      "N > 0");
+}
+
 CLI::App* addValidate(CLI::App& scc, ValidateOptions& o) {
   CLI::App* cmd = scc.add_subcommand(
       "validate", "Check statechart groups against the schema and the rules of the format");
@@ -78,15 +90,7 @@ CLI::App* addRun(CLI::App& scc, RunOptions& o) {
   cmd->add_option("--timeout-ms", o.timeoutMs,
                   "Stop the run (onBreak) after N milliseconds; exit 3")
       ->type_name("N")
-      ->check(CLI::Validator(
-          [](const std::string& text) {
-            // CLI11's PositiveNumber names its range with DBL_MAX written out (309 digits).
-            long ms = 0;
-            return CLI::detail::lexical_cast(text, ms) && ms > 0
-                       ? std::string()
-                       : "must be a whole number of milliseconds above 0, got " + text;
-          },
-          "N > 0"));
+      ->check(positiveMilliseconds());
   cmd->add_option("--plugin", o.plugins, "Load this group plugin (lib<Group>Plugin.so); repeatable")
       ->type_name("FILE")
       ->allow_extra_args(false);
@@ -262,6 +266,44 @@ CLI::App* addLint(CLI::App& scc, LintOptions& o) {
   return cmd;
 }
 
+CLI::App* addTest(CLI::App& scc, TestOptions& o) {
+  CLI::App* cmd = scc.add_subcommand(
+      "test",
+      "Run statechart tests (*.sctest.xml): each test a scc run of its own, checked "
+      "against what it expects");
+  cmd->footer(
+      "Example: scc test --junit report.xml examples\nruns every *.sctest.xml under examples/; "
+      "exit 0 when all passed, 3 when one failed. Test files: scc-format(5), TEST FILES; see "
+      "scc-test(1).");
+  addPackagePath(*cmd, o.paths);
+  addDiagnostics(*cmd, o.diagnostics, false);
+  cmd->add_option("--junit", o.junit,
+                  "Also write a JUnit XML report (testsuite per file, testcase per test)")
+      ->type_name("FILE.xml");
+  cmd->add_option("-j,--jobs", o.jobs, "Run this many tests at once (default: one per core)")
+      ->type_name("N")
+      ->check(CLI::Range(1U, 1024U));
+  cmd->add_option("--timeout-ms", o.timeoutMs,
+                  "Timeout of the tests that have no timeoutMs of their own")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(positiveMilliseconds());
+  cmd->add_option("--kill-after-ms", o.killAfterMs,
+                  "Kill a run this long after its timeout if it has not ended by itself")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(positiveMilliseconds());
+  cmd->add_option("--plugin-path", o.pluginPaths,
+                  "Folder searched for group plugins, passed to every run; repeatable")
+      ->type_name("DIR")
+      ->allow_extra_args(false);
+  cmd->add_flag("--output-on-failure", o.outputOnFailure,
+                "Print the command line and the output of each failed run");
+  cmd->add_option("TEST", o.inputs, "Test file (*.sctest.xml), or folder searched for them")
+      ->required();
+  return cmd;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -274,8 +316,8 @@ int main(int argc, char** argv) {
   mi_option_disable(mi_option_allow_decommit);     // a short-lived process: keep what it freed
 #endif
   CLI::App app{
-      "scc - a toolchain for ArmarX statecharts: validate, generate, clone and run statechart "
-      "groups.\n"
+      "scc - a toolchain for ArmarX statecharts: validate, generate, clone, run and test "
+      "statechart groups.\n"
       "See scc(1) and scc-<command>(1).",
       "scc"};
   app.set_version_flag("--version", std::string("scc ") + SCC_VERSION);
@@ -289,6 +331,7 @@ int main(int argc, char** argv) {
   FormatOptions format;
   CloneOptions clone;
   LintOptions lint;
+  TestOptions test;
   CLI::App* cmdValidate = addValidate(app, validate);
   CLI::App* cmdRun = addRun(app, run);
   CLI::App* cmdDeploy = addDeploy(app, deploy);
@@ -296,6 +339,7 @@ int main(int argc, char** argv) {
   CLI::App* cmdFormat = addFormat(app, format);
   CLI::App* cmdClone = addClone(app, clone);
   CLI::App* cmdLint = addLint(app, lint);
+  CLI::App* cmdTest = addTest(app, test);
 
   // Compilers spell it -Werror; CLI11 only knows one-dash options of one letter.
   std::vector<std::string> args;
@@ -324,6 +368,7 @@ int main(int argc, char** argv) {
     if (cmdGenerate->parsed()) return runGenerate(generate);
     if (cmdClone->parsed()) return runClone(clone);
     if (cmdLint->parsed()) return runLint(lint);
+    if (cmdTest->parsed()) return runTest(test);
   } catch (const std::exception& e) {
     std::cerr << "scc: internal error: " << e.what() << '\n';
     return kExitInternal;

@@ -29,8 +29,10 @@ ALLOWED = {
     "wire": RUNTIME,
     "sim": RUNTIME,
     "launch": RUNTIME | {"io", "resolve", "check", "wire", "sim"},
+    "testing": BASE | {"model", "json", "io", "resolve"},
     # The programs: every layer, and the Clang library only through its loader's interface.
-    "tools": RUNTIME | {"io", "resolve", "check", "gen", "clone", "tooling", "wire", "sim", "launch"},
+    "tools": RUNTIME | {"io", "resolve", "check", "gen", "clone", "tooling", "wire", "sim", "launch",
+                        "testing"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"((?:scc/)?(?:[a-z_]+/)*)[A-Za-z0-9_.]+\.h"')
 

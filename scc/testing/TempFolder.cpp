@@ -1,0 +1,27 @@
+#include "scc/testing/TempFolder.h"
+
+#include <stdlib.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace scc::testing {
+
+std::optional<TempFolder> TempFolder::create(std::string& error) {
+  const char* base = std::getenv("TMPDIR");
+  std::string pattern =
+      std::string(base != nullptr && *base != '\0' ? base : "/tmp") + "/scc-test.XXXXXX";
+  if (mkdtemp(pattern.data()) == nullptr) {
+    error = "cannot make a temporary folder (" + pattern + "): " + std::strerror(errno);
+    return std::nullopt;
+  }
+  return TempFolder(pattern);
+}
+
+TempFolder::~TempFolder() {
+  if (path_.empty()) return;
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+}  // namespace scc::testing
