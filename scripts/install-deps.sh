@@ -25,11 +25,12 @@ full=(
   # runtime for the sanitizer builds of tests/runtime and the fuzz targets
   clang-19 libclang-19-dev llvm-19-dev libzstd-dev libclang-rt-19-dev
   # tests: GoogleTest, python3 (tests/sim scripts, tests/fuzz corpus), IceGrid and icegridadmin
-  # with network namespaces (tests/ice/scripts/icegrid-netns.sh, tests/cli/deploy)
-  libgtest-dev libgmock-dev python3 zeroc-icegrid zeroc-ice-utils iproute2
+  # with network namespaces (tests/ice/scripts/icegrid-netns.sh, tests/cli/deploy), xmllint
+  # (scc test's JUnit reports against tests/cli/test/junit.xsd; the validate baseline of bench/)
+  libgtest-dev libgmock-dev python3 zeroc-icegrid zeroc-ice-utils iproute2 libxml2-utils
   # benchmarks (bench/): Google Benchmark, Boost.Statechart as the runtime's baseline, hyperfine
-  # and /usr/bin/time for whole processes, xmllint as the validate baseline
-  libbenchmark-dev libboost-dev hyperfine time libxml2-utils
+  # and /usr/bin/time for whole processes
+  libbenchmark-dev libboost-dev hyperfine time
 )
 
 packages=("${demo[@]}")

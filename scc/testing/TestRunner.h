@@ -3,7 +3,8 @@
 // private folder for its result, trace and output. scc run's own --timeout-ms stops a chart;
 // the runner keeps a hard deadline behind it (the test's timeout and `killAfterMs`), after
 // which it stops the child's process group (SIGTERM, SIGKILL 2 s later). SIGINT, SIGTERM,
-// SIGHUP and SIGQUIT stop every running test the same way and start no more.
+// SIGHUP and SIGQUIT stop every running test the same way and start no more; a second signal
+// kills them at once.
 #include <functional>
 #include <string>
 #include <vector>
