@@ -106,7 +106,29 @@ void printResult(const RunResult& r, const std::string& top) {
   std::cout << "duration: " << r.durationMs << " ms\n";
 }
 
-bool writeResult(const std::string& path, const RunResult& r, const std::string& top) {
+// "sim" of the result file: where the robot and the objects ended.
+nlohmann::json simJson(const launch::SimEndState& s) {
+  auto xyz = [](const launch::SimEndState::Point& p) {
+    return nlohmann::json{{"x", p[0]}, {"y", p[1]}, {"z", p[2]}};
+  };
+  nlohmann::json j;
+  j["time"] = s.time;
+  if (s.platform)
+    j["platform"] = {{"x", (*s.platform)[0]}, {"y", (*s.platform)[1]}, {"yaw", (*s.platform)[2]}};
+  j["joints"] = nlohmann::json::object();
+  for (const auto& [name, angle] : s.joints)
+    j["joints"][name] = angle;
+  j["tcps"] = nlohmann::json::object();
+  for (const auto& [name, p] : s.tcps)
+    j["tcps"][name] = xyz(p);
+  j["objects"] = nlohmann::json::object();
+  for (const auto& [name, p] : s.objects)
+    j["objects"][name] = xyz(p);
+  return j;
+}
+
+bool writeResult(const std::string& path, const RunResult& r, const std::string& top,
+                 const launch::SimRun* sim) {
   nlohmann::json j;
   j["state"] = top;
   j["outcome"] = outcomeName(r.outcome);
@@ -117,6 +139,7 @@ bool writeResult(const std::string& path, const RunResult& r, const std::string&
   for (const auto& [name, value] : r.outputs)
     j["outputs"][name] = nlohmann::json::parse(json::encodePlainValue(value));
   j["durationMs"] = r.durationMs;
+  if (sim != nullptr) j["sim"] = simJson(sim->endState());
   std::ofstream out(path);
   out << j.dump(2) << '\n';
   return static_cast<bool>(out);
@@ -296,7 +319,7 @@ int runRun(const RunOptions& options) {
   printResult(result, name);
   if (sim) sim->report(std::cout);
   if (options.result) signals.phase("writing the result to '" + *options.result + "'");
-  if (options.result && !writeResult(*options.result, result, name)) {
+  if (options.result && !writeResult(*options.result, result, name, sim.get())) {
     std::cerr << "scc run: cannot write the result to '" << *options.result << "'\n";
     return kExitInternal;
   }

@@ -64,12 +64,21 @@ class TestBuilder {
           duplicate(at, "input '" + in.name + "' is given twice", first->loc);
         t.inputs.push_back(std::move(in));
       } else if (tag == "ExpectOutput") {
-        model::TestOutput o{attributeOr(c, "name"), attributeOr(c, "value"), 0, at};
-        if (auto tol = attribute(c, "tolerance")) o.tolerance = std::strtod(tol->c_str(), nullptr);
-        if (!std::isfinite(o.tolerance) || o.tolerance < 0) o.tolerance = 0;
+        model::TestOutput o{attributeOr(c, "name"), attributeOr(c, "value"), tolerance(c), at};
         if (const auto* first = findByName(t.outputs, o.name))
           duplicate(at, "output '" + o.name + "' is expected twice", first->loc);
         t.outputs.push_back(std::move(o));
+      } else if (tag == "ExpectObject") {
+        model::TestObject o{attributeOr(c, "name"), attributeOr(c, "position"), tolerance(c), at};
+        if (const auto* first = findByName(t.objects, o.name))
+          duplicate(at, "object '" + o.name + "' is expected twice", first->loc);
+        t.objects.push_back(std::move(o));
+      } else if (tag == "ExpectJoint") {
+        model::TestJoint j{attributeOr(c, "name"),
+                           std::strtod(attributeOr(c, "value").c_str(), nullptr), tolerance(c), at};
+        if (const auto* first = findByName(t.joints, j.name))
+          duplicate(at, "joint '" + j.name + "' is expected twice", first->loc);
+        t.joints.push_back(std::move(j));
       } else if (tag == "ExpectVisits") {
         model::TestVisits v{attributeOr(c, "state"), wholeNumber(attributeOr(c, "count")), at};
         for (const auto& first : t.visits) {
@@ -86,6 +95,13 @@ class TestBuilder {
       }
     }
     return t;
+  }
+
+  // The schema has checked that it is a number from 0 up.
+  static double tolerance(const xmlNode* e) {
+    auto text = attribute(e, "tolerance");
+    double t = text ? std::strtod(text->c_str(), nullptr) : 0;
+    return std::isfinite(t) && t >= 0 ? t : 0;
   }
 
   template <typename T>

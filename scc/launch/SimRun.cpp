@@ -1,5 +1,6 @@
 #include "scc/launch/SimRun.h"
 
+#include <charconv>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
@@ -94,6 +95,31 @@ class OdeSimRun : public SimRun {
     }
   }
   void report(std::ostream& out) override { out << session_->stateReport(); }
+  [[nodiscard]] SimEndState endState() const override {
+    const sim::SimState s = session_->state();
+    // A float as the double of its shortest decimal form: 0.0175, not 0.017499999701976776.
+    auto decimal = [](float v) {
+      char text[32];
+      char* end = std::to_chars(text, text + sizeof text - 1, v).ptr;
+      *end = '\0';
+      return std::strtod(text, nullptr);
+    };
+    auto point = [&](const Eigen::Vector3f& p) {
+      return SimEndState::Point{decimal(p.x()), decimal(p.y()), decimal(p.z())};
+    };
+    SimEndState out;
+    out.time = s.time;
+    if (s.holonomic)
+      out.platform =
+          SimEndState::Point{decimal(s.platformX), decimal(s.platformY), decimal(s.platformYaw)};
+    for (const auto& [name, angle] : s.joints)
+      out.joints.emplace_back(name, decimal(angle));
+    for (const auto& [name, position] : s.tcps)
+      out.tcps.emplace_back(name, point(position));
+    for (const auto& o : s.objects)
+      out.objects.emplace_back(o.name, point(o.position));
+    return out;
+  }
 
  private:
   std::unique_ptr<sim::SimSession> session_;

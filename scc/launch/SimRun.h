@@ -3,14 +3,29 @@
 // its components before the chart, gives the chart its component directory and condition
 // handler, and reports the robot's state at the end. Kept out of RunCommand.cpp so that a build
 // without the simulation (SCC_WITH_SIM=OFF) only swaps this file's implementation.
+#include <array>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "scc/launch/RunOptions.h"
 #include "scc/runtime/Statechart.h"
 
 namespace scc::launch {
+
+// The robot and the objects at the end of a run, for the result file (scc-run(1), RESULT):
+// positions in mm, angles in rad (prismatic joints in mm).
+struct SimEndState {
+  using Point = std::array<double, 3>;
+  double time = 0;                // simulated seconds
+  std::optional<Point> platform;  // x, y and yaw of a holonomic robot's platform
+  std::vector<std::pair<std::string, double>> joints;
+  std::vector<std::pair<std::string, Point>> tcps;
+  std::vector<std::pair<std::string, Point>> objects;  // the movable ones
+};
 
 class SimRun {
  public:
@@ -29,6 +44,8 @@ class SimRun {
   virtual void stop() = 0;
   // Prints the robot's joints and the objects' positions, after the result.
   virtual void report(std::ostream& out) = 0;
+  // The same in numbers.
+  [[nodiscard]] virtual SimEndState endState() const = 0;
 };
 
 }  // namespace scc::launch

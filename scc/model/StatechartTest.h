@@ -32,6 +32,21 @@ struct TestOutput {
   SourceLoc loc;
 };
 
+// <ExpectObject name position tolerance>: where a movable object of the simulated scene is at
+// the end (mm); <ExpectJoint name value tolerance>: a joint of the simulated robot (rad).
+struct TestObject {
+  std::string name;
+  std::string position;  // a Vector3 as JSON, as written
+  double tolerance = 0;
+  SourceLoc loc;
+};
+struct TestJoint {
+  std::string name;
+  double value = 0;
+  double tolerance = 0;
+  SourceLoc loc;
+};
+
 // <ExpectVisits state count>: how many times a state (a path from the state under test, or a
 // name anywhere under it) was entered.
 struct TestVisits {
@@ -58,6 +73,8 @@ struct StatechartTest {
   std::optional<TestNamed> outcome;  // finished | failed | timedOut; default finished
   std::vector<TestOutput> outputs;
   std::vector<TestVisits> visits;
+  std::vector<TestObject> objects;
+  std::vector<TestJoint> joints;
   SourceLoc loc;
 };
 

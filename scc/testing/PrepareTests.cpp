@@ -169,7 +169,7 @@ class FilePreparer {
     std::string scenario = simFile(t, "scenario", t.scenario);
     bool sim = t.scene || t.robot || t.scenario;
     if (state != nullptr) {
-      StateUnderTest under{ws_, *group, *state, t.singleProcess || sim};
+      StateUnderTest under{ws_, *group, *state, t.singleProcess || sim, sim};
       checkTest(t, under, diags_, c.expect);
     }
     if (state == nullptr || diags_.errorCount() != errors) return std::nullopt;

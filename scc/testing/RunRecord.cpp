@@ -34,6 +34,22 @@ std::optional<RunRecord::Result> readResult(const fs::path& path, std::string& e
   }
   if (auto it = j.find("durationMs"); it != j.end() && it->is_number())
     r.durationMs = it->get<double>();
+  if (auto sim = j.find("sim"); sim != j.end() && sim->is_object()) {
+    r.simulated = true;
+    auto number = [](const nlohmann::json& o, const char* key) {
+      auto it = o.find(key);
+      return it != o.end() && it->is_number() ? it->get<double>() : 0.0;
+    };
+    if (auto it = sim->find("objects"); it != sim->end() && it->is_object()) {
+      for (const auto& [name, p] : it->items())
+        r.objects[name] = {number(p, "x"), number(p, "y"), number(p, "z")};
+    }
+    if (auto it = sim->find("joints"); it != sim->end() && it->is_object()) {
+      for (const auto& [name, angle] : it->items()) {
+        if (angle.is_number()) r.joints[name] = angle.get<double>();
+      }
+    }
+  }
   return r;
 }
 

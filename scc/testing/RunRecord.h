@@ -1,6 +1,7 @@
 #pragma once
 // What a finished `scc run` left behind for scc test: its result file (--result, scc-run(1)
 // RESULT) and its trace (--trace, TRACE), read into what the expectations are checked against.
+#include <array>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -19,6 +20,10 @@ struct RunRecord {
     std::string reason;
     std::map<std::string, std::string> outputs;  // name -> the value as JSON (plain encoding)
     double durationMs = 0;
+    // With a simulated robot ("sim"): where the movable objects and the joints ended.
+    bool simulated = false;
+    std::map<std::string, std::array<double, 3>> objects;  // mm
+    std::map<std::string, double> joints;                  // rad, mm for prismatic joints
   };
   std::optional<Result> result;
   std::string resultError;  // why the result file could not be read, when it exists

@@ -22,12 +22,27 @@ struct ExpectedVisits {
   long count = 0;
 };
 
+// Where a simulated object or joint is at the end; positions in the plain encoding of a
+// Vector3 ({"x":..,"y":..,"z":..}, mm).
+struct ExpectedObject {
+  std::string name;
+  double x = 0, y = 0, z = 0;
+  double tolerance = 0;
+};
+struct ExpectedJoint {
+  std::string name;
+  double value = 0;
+  double tolerance = 0;
+};
+
 struct Expectations {
   std::string outcome = "finished";  // finished | failed | timedOut
   std::optional<std::string> endState;
   std::optional<std::string> event;
   std::vector<ExpectedOutput> outputs;
   std::vector<ExpectedVisits> visits;
+  std::vector<ExpectedObject> objects;
+  std::vector<ExpectedJoint> joints;
 };
 
 struct TestCase {

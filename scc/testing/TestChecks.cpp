@@ -1,6 +1,8 @@
 #include "scc/testing/TestChecks.h"
 
 #include <algorithm>
+#include <array>
+#include <nlohmann/json.hpp>
 
 #include "scc/json/ValueCodec.h"
 #include "scc/support/Text.h"
@@ -83,6 +85,30 @@ class Checker {
         .note("the events it can raise are " + quotedList(events));
   }
 
+  // ExpectObject and ExpectJoint need a simulated robot; a position is a Vector3.
+  bool simulated(SourceLoc loc, const char* tag, bool hasSim) {
+    if (hasSim) return true;
+    report(Rule::TestSimExpectation, loc,
+           std::string("<") + tag + "> needs a simulated robot, and the test has none")
+        .note(
+            "give the test a scene=\"FILE.scene.json\", robot=\"FILE.urdf\" or "
+            "scenario=\"FILE.scx\"");
+    return false;
+  }
+
+  std::optional<std::array<double, 3>> position(const model::TestObject& o) {
+    auto parsed = json::parseAnyValue(o.position, model::Type::parse("::armarx::Vector3Base"));
+    if (!parsed) {
+      report(Rule::TestValueInvalid, sources_.attributeLoc(o.loc, "position"),
+             "object '" + o.name +
+                 "': not a position (a Vector3 in mm, {\"x\":1,\"y\":2,\"z\":3}): " +
+                 parsed.error().message);
+      return std::nullopt;
+    }
+    nlohmann::json j = nlohmann::json::parse(json::encodePlainValue(*parsed));
+    return std::array<double, 3>{j["x"].get<double>(), j["y"].get<double>(), j["z"].get<double>()};
+  }
+
   void visits(const model::TestVisits& v, const std::vector<ChartState>& states) {
     SourceLoc at = sources_.attributeLoc(v.loc, "state");
     const std::string top = state_.name;
@@ -163,6 +189,15 @@ bool checkTest(const model::StatechartTest& test, const StateUnderTest& under,
     out.event = test.event->name;
   }
   if (test.outcome) out.outcome = test.outcome->name;
+  for (const model::TestObject& o : test.objects) {
+    if (!check.simulated(o.loc, "ExpectObject", under.simulated)) continue;
+    if (auto p = check.position(o))
+      out.objects.push_back({o.name, (*p)[0], (*p)[1], (*p)[2], o.tolerance});
+  }
+  for (const model::TestJoint& j : test.joints) {
+    if (check.simulated(j.loc, "ExpectJoint", under.simulated))
+      out.joints.push_back({j.name, j.value, j.tolerance});
+  }
   if (!test.visits.empty()) {
     std::vector<ChartState> states =
         chartStates(under.ws, under.group, under.state, under.inProcess);

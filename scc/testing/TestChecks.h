@@ -14,6 +14,7 @@ struct StateUnderTest {
   const model::Group& group;
   const model::State& state;
   bool inProcess;  // every group runs in the scc run process (ChartStates.h)
+  bool simulated;  // the test has a simulated robot (scene, robot or scenario)
 };
 
 // True if every input and expectation of `test` is in order; `out` gets the expectations (the

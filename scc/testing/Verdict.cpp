@@ -2,6 +2,9 @@
 
 #include <sys/wait.h>
 
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "scc/support/Text.h"
@@ -59,6 +62,31 @@ std::string formatMs(double ms) {
   std::ostringstream out;
   out << static_cast<long>(ms + 0.5) << " ms";
   return out.str();
+}
+
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// " (±0.5)", or "" without a tolerance.
+std::string tolerance(double t) {
+  return t > 0 ? " (\u00b1" + number(t) + ")" : "";
+}
+
+// "(378.2, -124.7, 120.0) mm", the way scc run's report writes positions.
+std::string point(const std::array<double, 3>& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "(%.1f, %.1f, %.1f) mm", p[0], p[1], p[2]);
+  return text;
+}
+
+bool near(const std::array<double, 3>& a, const std::array<double, 3>& b, double tolerance) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (std::fabs(a[i] - b[i]) > tolerance) return false;
+  }
+  return true;
 }
 
 void fail(TestResult& result, TestResult::Status status, const char* type, std::string reason) {
@@ -121,17 +149,39 @@ void judgeResult(const TestCase& test, const RunRecord& record, TestResult& resu
         withReason("event " + *e.event + " expected, got " + (r.event.empty() ? "none" : r.event)));
   }
   for (const ExpectedOutput& o : e.outputs) {
-    std::string expected = "output " + o.name + " = " + o.written;
-    if (o.tolerance > 0) {
-      std::ostringstream tol;
-      tol << o.tolerance;
-      expected += " (\u00b1" + tol.str() + ")";
-    }
+    std::string expected = "output " + o.name + " = " + o.written + tolerance(o.tolerance);
     auto it = r.outputs.find(o.name);
     if (it == r.outputs.end()) {
       failures.push_back(expected + " expected, it has no value");
     } else if (!valuesMatch(o.value, it->second, o.tolerance)) {
       failures.push_back(expected + " expected, got " + it->second);
+    }
+  }
+  for (const ExpectedObject& o : e.objects) {
+    std::string expected =
+        "object " + o.name + " at " + point({o.x, o.y, o.z}) + tolerance(o.tolerance);
+    auto it = r.objects.find(o.name);
+    if (it == r.objects.end()) {
+      std::vector<std::string> names;
+      for (const auto& [name, p] : r.objects)
+        names.push_back(name);
+      failures.push_back(expected + " expected, the scene has no movable object '" + o.name + "'" +
+                         (names.empty() ? "" : " (its objects: " + join(names, ", ") + ")"));
+    } else if (!near(it->second, {o.x, o.y, o.z}, o.tolerance)) {
+      failures.push_back(expected + " expected, got " + point(it->second));
+    }
+  }
+  for (const ExpectedJoint& j : e.joints) {
+    std::string expected = "joint " + j.name + " = " + number(j.value) + tolerance(j.tolerance);
+    auto it = r.joints.find(j.name);
+    if (it == r.joints.end()) {
+      std::vector<std::string> names;
+      for (const auto& [name, v] : r.joints)
+        names.push_back(name);
+      failures.push_back(expected + " expected, the robot has no joint '" + j.name + "'" +
+                         (names.empty() ? "" : " (its joints: " + join(names, ", ") + ")"));
+    } else if (std::fabs(it->second - j.value) > j.tolerance) {
+      failures.push_back(expected + " expected, got " + number(it->second));
     }
   }
   for (const ExpectedVisits& v : e.visits) {

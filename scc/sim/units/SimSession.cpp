@@ -125,28 +125,47 @@ std::string SimSession::summary() const {
   return out.str();
 }
 
-std::string SimSession::stateReport() const {
+SimState SimSession::state() const {
   const Snapshot s = world_->snapshot();
-  std::ostringstream out;
-  out << "sim: time " << fixed(float(s.time), 3) << " s\n";
-  if (world_->robot()->platform().type == Platform::Type::Holonomic)
-    out << "sim: platform at (" << fixed(s.platform.x, 1) << ", " << fixed(s.platform.y, 1)
-        << ") mm, yaw " << fixed(s.platform.yaw, 3) << " rad\n";
+  SimState out;
+  out.time = s.time;
+  out.holonomic = world_->robot()->platform().type == Platform::Type::Holonomic;
+  out.platformX = s.platform.x;
+  out.platformY = s.platform.y;
+  out.platformYaw = s.platform.yaw;
   for (std::size_t i = 0; i < s.layout->joints.size(); ++i)
-    out << "sim: joint " << s.layout->joints[i] << " = " << fixed(s.jointAngles[i], 3) << '\n';
+    out.joints.emplace_back(s.layout->joints[i], s.jointAngles[i]);
   for (const auto& [name, tcp] : world_->robot()->tcps()) {
     const Eigen::Matrix4f p = s.linkPoses[std::size_t(tcp.link)] * tcp.offset.matrix();
-    out << "sim: tcp " << name << " at (" << fixed(p(0, 3), 1) << ", " << fixed(p(1, 3), 1) << ", "
-        << fixed(p(2, 3), 1) << ") mm\n";
+    out.tcps.emplace_back(name, p.topRightCorner<3, 1>());
   }
   for (std::size_t i = 0; i < s.layout->objects.size(); ++i) {
     if (s.layout->objectIsStatic[i]) continue;
-    const Eigen::Matrix4f& p = s.objectPoses[i];
-    out << "sim: object " << s.layout->objects[i] << " at (" << fixed(p(0, 3), 1) << ", "
-        << fixed(p(1, 3), 1) << ", " << fixed(p(2, 3), 1) << ") mm";
-    const auto start = startPositions_.find(s.layout->objects[i]);
-    if (start != startPositions_.end())
-      out << ", moved " << fixed((p.topRightCorner<3, 1>() - start->second).norm(), 1) << " mm";
+    SimState::Object o{s.layout->objects[i], s.objectPoses[i].topRightCorner<3, 1>(), {}};
+    const auto start = startPositions_.find(o.name);
+    if (start != startPositions_.end()) o.moved = (o.position - start->second).norm();
+    out.objects.push_back(std::move(o));
+  }
+  return out;
+}
+
+std::string SimSession::stateReport() const {
+  const SimState s = state();
+  std::ostringstream out;
+  auto at = [](const Eigen::Vector3f& p) {
+    return "(" + fixed(p.x(), 1) + ", " + fixed(p.y(), 1) + ", " + fixed(p.z(), 1) + ") mm";
+  };
+  out << "sim: time " << fixed(float(s.time), 3) << " s\n";
+  if (s.holonomic)
+    out << "sim: platform at (" << fixed(s.platformX, 1) << ", " << fixed(s.platformY, 1)
+        << ") mm, yaw " << fixed(s.platformYaw, 3) << " rad\n";
+  for (const auto& [name, angle] : s.joints)
+    out << "sim: joint " << name << " = " << fixed(angle, 3) << '\n';
+  for (const auto& [name, position] : s.tcps)
+    out << "sim: tcp " << name << " at " << at(position) << '\n';
+  for (const SimState::Object& o : s.objects) {
+    out << "sim: object " << o.name << " at " << at(o.position);
+    if (o.moved) out << ", moved " << fixed(*o.moved, 1) << " mm";
     out << '\n';
   }
   return out.str();

@@ -7,7 +7,10 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "scc/runtime/StatechartContext.h"
 #include "scc/runtime/observers/ConditionHandler.h"
@@ -26,6 +29,22 @@
 #include "scc/sim/units/SimTCPControlUnit.h"
 
 namespace scc::sim {
+
+// The robot and the objects at one moment, in numbers (scc run's result file): what
+// stateReport() prints. Positions in mm, angles in rad (prismatic joints in mm).
+struct SimState {
+  double time = 0;  // simulated seconds
+  bool holonomic = false;
+  float platformX = 0, platformY = 0, platformYaw = 0;  // holonomic robots only
+  std::vector<std::pair<std::string, float>> joints;    // URDF order
+  std::vector<std::pair<std::string, Eigen::Vector3f>> tcps;
+  struct Object {
+    std::string name;
+    Eigen::Vector3f position;
+    std::optional<float> moved;  // from where it was after the first step
+  };
+  std::vector<Object> objects;  // the movable ones
+};
 
 class SimSession : public runtime::ComponentDirectory {
  public:
@@ -54,6 +73,8 @@ class SimSession : public runtime::ComponentDirectory {
   // The robot's joints, its TCPs' positions and the objects' positions now, one per line, for
   // the end of a run.
   [[nodiscard]] std::string stateReport() const;
+  // The same in numbers.
+  [[nodiscard]] SimState state() const;
 
  private:
   SimSession() = default;
