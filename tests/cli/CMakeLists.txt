@@ -42,3 +42,9 @@ set_tests_properties(cli.include-edges PROPERTIES LABELS cli TIMEOUT 60)
 # The component table (scc/model/Components.def) against the Slice and the man pages.
 add_test(NAME cli.component-catalogue COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/component-catalogue.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.component-catalogue PROPERTIES LABELS cli TIMEOUT 60)
+# The examples' own statechart tests (examples/*/*.sctest.xml) through scc test, with the
+# examples' plugins and a JUnit report checked against tests/cli/test/junit.xsd.
+add_test(NAME scctest.examples
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/examples.sh $<TARGET_FILE:scc> ${PROJECT_SOURCE_DIR}
+                 ${SCC_EXAMPLE_PLUGIN_DIR} $<IF:$<BOOL:${SCC_WITH_SIM}>,ON,OFF>)
+set_tests_properties(scctest.examples PROPERTIES LABELS scctest TIMEOUT 600)
