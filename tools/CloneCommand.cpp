@@ -4,13 +4,13 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <thread>
 
 #include "scc/clone/ClonePlan.h"
 #include "scc/clone/CloneWriter.h"
 #include "scc/clone/GroupCloner.h"
 #include "scc/clone/PlanText.h"
 #include "scc/clone/ProfilesFile.h"
+#include "scc/support/ParallelFor.h"
 #include "scc/support/Paths.h"
 #include "tools/CloneCode.h"
 #include "tools/Commands.h"
@@ -93,8 +93,7 @@ int runClone(const CloneOptions& options) {
                                            : std::nullopt);
   std::vector<clone::ClonedGroup> clones =
       clone::cloneGroups(session.workspace, plan, destination, uuids, session.diags);
-  unsigned cores = std::max(1U, std::thread::hardware_concurrency());
-  fillCodeAndCopies(session, plan, clones, options.jobs != 0 ? options.jobs : cores);
+  fillCodeAndCopies(session, plan, clones, options.jobs != 0 ? options.jobs : defaultThreads());
   bool writable = clone::checkOutputs(clones, session.sources, session.diags);
   // --into: the profiles the clones name must be defined in the package they go to.
   std::optional<clone::ProfilesUpdate> profiles;

@@ -5,12 +5,12 @@
 #include <iostream>
 #include <map>
 #include <optional>
-#include <thread>
 
 #include "scc/check/Validator.h"
 #include "scc/gen/GroupGenerator.h"
 #include "scc/support/Files.h"
 #include "scc/support/OutputFolder.h"
+#include "scc/support/ParallelFor.h"
 #include "tools/Commands.h"
 #include "tools/Session.h"
 
@@ -153,29 +153,17 @@ int runGenerate(const GenerateOptions& options) {
   // Groups are independent: rendered and written on every core (kainjow's templates are not
   // documented as thread-safe, so each thread renders with its own copy). Diagnostics are
   // sorted when printed, so the output does not depend on the order.
-  unsigned threads = std::min<unsigned>(std::max(1U, std::thread::hardware_concurrency()),
-                                        static_cast<unsigned>(groups.size()));
-  if (options.listOutputs || threads < 2) {
-    for (const model::Group* g : groups)
-      generate(*g, *templates);
-  } else {
-    std::vector<std::unique_ptr<gen::TemplateSet>> sets;
-    for (unsigned t = 1; t < threads; ++t) {
-      sets.push_back(gen::TemplateSet::load(templatesDir, session.sources, session.diags));
-      if (!sets.back()) return session.finish();  // the files changed since the first load
-    }
-    std::atomic<std::size_t> next{0};
-    auto work = [&](const gen::TemplateSet& set) {
-      for (std::size_t k = next++; k < groups.size(); k = next++)
-        generate(*groups[k], set);
-    };
-    std::vector<std::thread> pool;
-    for (const auto& set : sets)
-      pool.emplace_back(work, std::cref(*set));
-    work(*templates);
-    for (std::thread& t : pool)
-      t.join();
+  unsigned threads = options.listOutputs ? 1U
+                                         : std::min<unsigned>(defaultThreads(),
+                                                              static_cast<unsigned>(groups.size()));
+  std::vector<std::unique_ptr<gen::TemplateSet>> sets;  // one per worker but the first
+  for (unsigned t = 1; t < threads; ++t) {
+    sets.push_back(gen::TemplateSet::load(templatesDir, session.sources, session.diags));
+    if (!sets.back()) return session.finish();  // the files changed since the first load
   }
+  parallelFor(groups.size(), threads, [&](std::size_t k, unsigned worker) {
+    generate(*groups[k], worker == 0 ? *templates : *sets[worker - 1]);
+  });
   if (options.depfile && !options.listOutputs && !session.diags.hasErrors())
     writeDepfile(*options.depfile, outDir, groups, session);
   int status = session.finish();

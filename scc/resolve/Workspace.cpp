@@ -3,19 +3,16 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
-#include <exception>
-#include <mutex>
 #include <set>
 #include <system_error>
-#include <thread>
 
 #include "scc/io/XmlReader.h"
 #include "scc/support/Files.h"
+#include "scc/support/ParallelFor.h"
 #include "scc/support/Text.h"
 
 namespace scc::resolve {
@@ -137,55 +134,9 @@ unsigned Workspace::loadThreads() const {
   if (loadThreads_ != 0) return loadThreads_;
   if (const char* e = std::getenv("SCC_EXPERIMENT_THREADS"))
     return static_cast<unsigned>(std::atoi(e));  // EXPERIMENT
-  return std::clamp(std::thread::hardware_concurrency(), 1U, 8U);
+  return defaultThreads(8);
 }
 
-namespace {
-
-// Runs task(i, worker) for every i in [0, count) on up to `threads` threads, the calling one
-// being worker 0. Tasks are handed out in index order. If tasks throw, no further task is
-// started and the exception of the lowest task index is rethrown once every thread stopped.
-template <typename Task>
-void parallelFor(std::size_t count, unsigned threads, const Task& task) {
-  if (count == 0) return;
-  threads = static_cast<unsigned>(std::min<std::size_t>(std::max(threads, 1U), count));
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::mutex errorMutex;
-  std::exception_ptr error;
-  std::size_t errorTask = count;
-  auto work = [&](unsigned worker) {
-    while (!failed.load(std::memory_order_relaxed)) {
-      std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
-      if (i >= count) break;
-      try {
-        task(i, worker);
-      } catch (...) {
-        std::lock_guard lock(errorMutex);
-        if (i < errorTask) {
-          errorTask = i;
-          error = std::current_exception();
-        }
-        failed = true;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(threads - 1);
-  for (unsigned w = 1; w < threads; ++w) {
-    try {
-      pool.emplace_back(work, w);
-    } catch (const std::system_error&) {
-      break;  // no more threads to be had: the ones there are do the work
-    }
-  }
-  work(0);
-  for (std::thread& t : pool)
-    t.join();
-  if (error) std::rethrow_exception(error);
-}
-
-}  // namespace
 
 // The diagnostics one job reported: a range of its worker's engine.
 struct DiagRange {
