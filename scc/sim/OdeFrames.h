@@ -1,10 +1,14 @@
 #pragma once
-// What OdePhysics' two files share (OdePhysics.cpp: the world, objects, stepping, state;
-// OdeRobotBuild.cpp: building a robot's bodies and joints): the unit change between the API's
+// What OdePhysics' files share (OdePhysics.cpp: the world, objects, stepping, state;
+// OdeControllers.cpp: the units' commands and controllers; OdeRobotBuild.cpp: building a
+// robot's bodies and joints): the unit change between the API's
 // millimetres and ODE's metres, poses between Eigen and ODE, and the collision categories.
 // Internal to scc/sim.
 #include <ode/ode.h>
+
 #include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
 
 namespace scc::sim::odeframes {
 
@@ -13,6 +17,13 @@ inline constexpr double kMetrePerMm = 0.001;
 // objects (a kinematic body cannot be pushed by the floor or a table, so those contacts would
 // only cost time).
 inline constexpr unsigned long kStatic = 1, kObject = 2, kRobot = 4, kBase = 8;
+// The heading of a rotation about z, and an angle wrapped into [-pi, pi].
+inline double yawOf(const Eigen::Matrix3d& r) {
+  return std::atan2(r(1, 0), r(0, 0));
+}
+inline double wrapAngle(double a) {
+  return std::remainder(a, 2 * std::numbers::pi);
+}
 inline Eigen::Isometry3d toSi(const Eigen::Isometry3f& pose) {
   Eigen::Isometry3d t = pose.cast<double>();
   t.translation() *= kMetrePerMm;

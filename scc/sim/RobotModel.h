@@ -200,7 +200,8 @@ class RobotModel {
   [[nodiscard]] bool isAncestor(int ancestor, int link) const;
 
  private:
-  friend class RobotModelReader;
+  friend class UrdfTreeReader;
+  friend class SideFileReader;
   std::string name_;
   std::vector<Link> links_;
   std::vector<Joint> joints_;
