@@ -90,7 +90,9 @@ set(SCC_PUBLIC_HEADERS
     scc/runtime/StatechartContext.h scc/runtime/Types.h scc/runtime/UserState.h
     scc/runtime/components/ForceTorqueObserver.h scc/runtime/components/HandUnit.h
     scc/runtime/components/KinematicUnit.h scc/runtime/components/KinematicUnitObserver.h
-    scc/runtime/components/Memory.h scc/runtime/components/Misc.h scc/runtime/components/ObjectMemoryObserver.h
+    scc/runtime/components/Memory.h scc/runtime/components/HeadIKUnit.h
+    scc/runtime/components/ConditionHandler.h scc/runtime/components/PlatformUnitObserver.h
+    scc/runtime/components/SystemObserver.h scc/runtime/components/ObjectMemoryObserver.h
     scc/runtime/components/Observer.h scc/runtime/components/PlatformUnit.h
     scc/runtime/components/RobotStateComponent.h scc/runtime/components/Simulator.h
     scc/runtime/components/TCPControlUnit.h)

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "scc/model/ConditionExpression.h"
-#include "scc/runtime/observers/ConditionHandler.h"
+#include "scc/runtime/observers/LocalConditionHandler.h"
 #include "scc/sim/units/SimSession.h"
 
 using namespace scc;
@@ -82,7 +82,7 @@ LiteralRound literalCost(int literals, int cycles, bool toggle) {
   std::vector<std::uint32_t> fields;
   for (int f = 0; f < kFields; ++f)
     fields.push_back(observer->declare("joints", "j" + std::to_string(f), model::Value(0.0f)));
-  runtime::ConditionHandler handler;
+  runtime::LocalConditionHandler handler;
   handler.addObserver(observer);
   std::vector<std::uint64_t> ids;
   for (int k = 0; k < literals; ++k) {

@@ -1,6 +1,6 @@
 
 scc_library(scc_runtime
-  SOURCES AsymmetricFence.cpp Condition.cpp Conversions.cpp Dispatch.cpp GeneratedAccess.cpp Instance.cpp LevelMutex.cpp observers/ConditionHandler.cpp observers/ObserverBase.cpp PluginLoader.cpp Program.cpp SharedClock.cpp Statechart.cpp StatechartVisits.cpp
+  SOURCES AsymmetricFence.cpp Condition.cpp Conversions.cpp Dispatch.cpp GeneratedAccess.cpp Instance.cpp LevelMutex.cpp observers/LocalConditionHandler.cpp observers/ObserverBase.cpp PluginLoader.cpp Program.cpp SharedClock.cpp Statechart.cpp StatechartVisits.cpp
           StatechartClock.cpp StatechartContext.cpp StateRegistry.cpp TimerService.cpp Trace.cpp Types.cpp UserState.cpp
           VisitRunner.cpp WorkerPool.cpp
   PUBLIC_DEPS scc_json Eigen3::Eigen Threads::Threads

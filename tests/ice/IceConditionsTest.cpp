@@ -7,7 +7,7 @@
 #include <chrono>
 #include <thread>
 
-#include "scc/runtime/observers/ConditionHandler.h"
+#include "scc/runtime/observers/LocalConditionHandler.h"
 #include "scc/wire/IceConditions.h"
 #include "scc/wire/IceSetup.h"
 
@@ -61,7 +61,7 @@ class IceConditions : public ::testing::Test {
 
   std::shared_ptr<runtime::ObserverBase> observer;
   std::uint32_t force = 0;
-  runtime::ConditionHandler handler;
+  runtime::LocalConditionHandler handler;
   std::shared_ptr<Ice::Communicator> server, client;
   std::shared_ptr<Ice::ObjectAdapter> clientAdapter;
   std::unique_ptr<wire::RemoteConditionService> service;

@@ -5,12 +5,12 @@
 #include <thread>
 
 #include "RuntimeHarness.h"
-#include "scc/runtime/observers/ConditionHandler.h"
+#include "scc/runtime/observers/LocalConditionHandler.h"
 
 namespace scc {
 namespace {
 
-using runtime::ConditionHandler;
+using runtime::LocalConditionHandler;
 using runtime::ConditionSpec;
 using runtime::ObserverBase;
 using runtime::Value;
@@ -36,7 +36,7 @@ struct TwoObservers {
   }
   std::shared_ptr<ObserverBase> a, b;
   std::uint32_t force = 0, distance = 0;
-  ConditionHandler handler;
+  LocalConditionHandler handler;
 };
 
 TEST(Conditions, OrOverTwoObserversFiresOnceWhenEitherBecomesTrue) {
@@ -102,7 +102,7 @@ TEST(Conditions, UnknownObserverOrDatafieldIsAClearError) {
 
 TEST(Conditions, ExtConditionFiresTheStatesEventAndIsRemovedOnLeaving) {
   test::RuntimeHarness h{{test::runtimeData("RuntimeTests")}};
-  ConditionHandler handler;
+  LocalConditionHandler handler;
   auto sensor = std::make_shared<ObserverBase>("Sensor");
   auto other = std::make_shared<ObserverBase>("Other");
   std::uint32_t level = sensor->declare("values", "level", Value(0.0F));

@@ -7,7 +7,7 @@
 
 #include "SimTestSupport.h"
 #include "scc/model/ConditionExpression.h"
-#include "scc/runtime/observers/ConditionHandler.h"
+#include "scc/runtime/observers/LocalConditionHandler.h"
 #include "scc/sim/units/SimSession.h"
 
 namespace scc::sim {

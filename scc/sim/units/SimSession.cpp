@@ -42,7 +42,7 @@ Expected<std::unique_ptr<SimSession>> SimSession::open(const Scene& scene, doubl
   } catch (const std::exception& e) {  // unknown joints, overlapping names, bad sizes
     return Error{where + ": " + e.what()};
   }
-  s->conditions_ = std::make_unique<runtime::ConditionHandler>();
+  s->conditions_ = std::make_unique<runtime::LocalConditionHandler>();
   World& w = *s->world_;
   s->kinematicUnit_ = std::make_shared<SimKinematicUnit>(w);
   s->kinematicObserver_ = std::make_shared<SimKinematicUnitObserver>(w);

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "scc/runtime/StatechartContext.h"
-#include "scc/runtime/observers/ConditionHandler.h"
+#include "scc/runtime/observers/LocalConditionHandler.h"
 #include "scc/sim/Simulation.h"
 #include "scc/sim/World.h"
 #include "scc/sim/units/PushScript.h"
@@ -41,7 +41,7 @@ class SimSession : public runtime::ComponentDirectory {
 
   [[nodiscard]] World& world() { return *world_; }
   [[nodiscard]] Simulation& simulation() { return *simulation_; }
-  [[nodiscard]] runtime::ConditionHandler& conditions() { return *conditions_; }
+  [[nodiscard]] runtime::LocalConditionHandler& conditions() { return *conditions_; }
   [[nodiscard]] std::shared_ptr<void> find(std::string_view proxyKey,
                                            std::type_index type) const override;
 
@@ -65,7 +65,7 @@ class SimSession : public runtime::ComponentDirectory {
   std::unique_ptr<PushScript> pushes_;  // the scene's scripted pushes
   std::unique_ptr<Simulation> simulation_;
   // Declared after the world: destroyed first, so the observers' step callbacks go before it.
-  std::unique_ptr<runtime::ConditionHandler> conditions_;
+  std::unique_ptr<runtime::LocalConditionHandler> conditions_;
   std::shared_ptr<SimKinematicUnit> kinematicUnit_;
   std::shared_ptr<SimKinematicUnitObserver> kinematicObserver_;
   std::shared_ptr<SimHandUnit> handUnit_;

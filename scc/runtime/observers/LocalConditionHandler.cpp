@@ -1,12 +1,12 @@
-#include "scc/runtime/observers/ConditionHandler.h"
+#include "scc/runtime/observers/LocalConditionHandler.h"
 
 #include "scc/support/Text.h"
 
 namespace scc::runtime {
 
-ConditionHandler::ConditionHandler() : dispatcher_([this] { dispatcherLoop(); }) {}
+LocalConditionHandler::LocalConditionHandler() : dispatcher_([this] { dispatcherLoop(); }) {}
 
-ConditionHandler::~ConditionHandler() {
+LocalConditionHandler::~LocalConditionHandler() {
   {
     std::lock_guard lock(queueMutex_);
     stopping_ = true;
@@ -20,22 +20,22 @@ ConditionHandler::~ConditionHandler() {
   }
 }
 
-double ConditionHandler::now() const {
+double LocalConditionHandler::now() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-void ConditionHandler::addObserver(std::shared_ptr<ObserverBase> observer) {
+void LocalConditionHandler::addObserver(std::shared_ptr<ObserverBase> observer) {
   std::lock_guard lock(mutex_);
   observers_[observer->observerName()] = std::move(observer);
 }
 
-ObserverBase* ConditionHandler::observer(const std::string& name) const {
+ObserverBase* LocalConditionHandler::observer(const std::string& name) const {
   std::lock_guard lock(mutex_);
   auto it = observers_.find(name);
   return it == observers_.end() ? nullptr : it->second.get();
 }
 
-std::optional<Value> ConditionHandler::read(std::string_view datafield) const {
+std::optional<Value> LocalConditionHandler::read(std::string_view datafield) const {
   auto name = model::parseDatafieldName(datafield);
   if (!name) return std::nullopt;
   ObserverBase* o = observer(name->observer);
@@ -43,7 +43,7 @@ std::optional<Value> ConditionHandler::read(std::string_view datafield) const {
   return o->getDatafield(name->channel, name->datafield);
 }
 
-std::uint64_t ConditionHandler::install(const ConditionSpec& spec, const ConditionOwner& owner,
+std::uint64_t LocalConditionHandler::install(const ConditionSpec& spec, const ConditionOwner& owner,
                                         std::function<void()> fire, std::string& error) {
   std::uint64_t id = 0;
   {
@@ -132,7 +132,7 @@ std::uint64_t ConditionHandler::install(const ConditionSpec& spec, const Conditi
   return id;
 }
 
-void ConditionHandler::literalChanged(std::uint64_t id, std::size_t literal, bool truth) {
+void LocalConditionHandler::literalChanged(std::uint64_t id, std::size_t literal, bool truth) {
   messages_.fetch_add(1, std::memory_order_relaxed);
   std::lock_guard lock(mutex_);
   auto it = installed_.find(id);
@@ -147,7 +147,7 @@ void ConditionHandler::literalChanged(std::uint64_t id, std::size_t literal, boo
   c.value = value;
 }
 
-void ConditionHandler::remove(std::uint64_t handle) {
+void LocalConditionHandler::remove(std::uint64_t handle) {
   std::vector<std::pair<ObserverBase*, std::uint64_t>> literals;
   {
     std::lock_guard lock(mutex_);
@@ -161,17 +161,17 @@ void ConditionHandler::remove(std::uint64_t handle) {
     observer->remove(h);
 }
 
-std::vector<ConditionHandler::Record> ConditionHandler::history() const {
+std::vector<LocalConditionHandler::Record> LocalConditionHandler::history() const {
   std::lock_guard lock(mutex_);
   return history_;
 }
 
-std::size_t ConditionHandler::active() const {
+std::size_t LocalConditionHandler::active() const {
   std::lock_guard lock(mutex_);
   return installed_.size();
 }
 
-void ConditionHandler::dispatch(std::function<void()> f) {
+void LocalConditionHandler::dispatch(std::function<void()> f) {
   {
     std::lock_guard lock(queueMutex_);
     queue_.push_back(std::move(f));
@@ -179,7 +179,7 @@ void ConditionHandler::dispatch(std::function<void()> f) {
   queueChanged_.notify_one();
 }
 
-void ConditionHandler::dispatcherLoop() {
+void LocalConditionHandler::dispatcherLoop() {
   std::unique_lock lock(queueMutex_);
   while (true) {
     queueChanged_.wait(lock, [this] { return stopping_ || !queue_.empty(); });

@@ -20,12 +20,12 @@
 
 namespace scc::runtime {
 
-class ConditionHandler : public ConditionService, public DatafieldSource {
+class LocalConditionHandler : public ConditionService, public DatafieldSource {
  public:
-  ConditionHandler();
-  ~ConditionHandler() override;
-  ConditionHandler(const ConditionHandler&) = delete;
-  ConditionHandler& operator=(const ConditionHandler&) = delete;
+  LocalConditionHandler();
+  ~LocalConditionHandler() override;
+  LocalConditionHandler(const LocalConditionHandler&) = delete;
+  LocalConditionHandler& operator=(const LocalConditionHandler&) = delete;
 
   void addObserver(std::shared_ptr<ObserverBase> observer);
   [[nodiscard]] ObserverBase* observer(const std::string& name) const;
