@@ -22,8 +22,9 @@ demo=(
 )
 full=(
   # Clang libtooling (scc clone / scc lint; LLVM's CMake package needs zstd), clang 19 and its
-  # runtime for the sanitizer builds of tests/runtime and the fuzz targets
-  clang-19 libclang-19-dev llvm-19-dev libzstd-dev libclang-rt-19-dev
+  # runtime for the sanitizer builds of tests/runtime and the fuzz targets, clang-format 19
+  # (ctest format.check)
+  clang-19 libclang-19-dev llvm-19-dev libzstd-dev libclang-rt-19-dev clang-format-19
   # tests: GoogleTest, python3 (tests/sim scripts, tests/fuzz corpus), IceGrid and icegridadmin
   # with network namespaces (tests/ice/scripts/icegrid-netns.sh, tests/cli/deploy)
   libgtest-dev libgmock-dev python3 zeroc-icegrid zeroc-ice-utils iproute2

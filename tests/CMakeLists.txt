@@ -38,6 +38,15 @@ if(SCC_WITH_SIM)
   add_subdirectory(sim)
 endif()
 
+# The C++ is formatted with the repository's .clang-format (scripts/check-format.sh).
+find_program(SCC_CLANG_FORMAT clang-format-19)
+if(SCC_CLANG_FORMAT)
+  add_test(NAME format.check COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(format.check PROPERTIES LABELS lint TIMEOUT 300 ENVIRONMENT CLANG_FORMAT=${SCC_CLANG_FORMAT})
+else()
+  message(STATUS "scc: clang-format-19 not found: ctest format.check is left out")
+endif()
+
 if(NOT SCC_HAVE_SAMPLES)
   get_property(left_out GLOBAL PROPERTY SCC_SAMPLE_TESTS_LEFT_OUT)
   message(STATUS "ArmarX samples not found at ${SCC_SAMPLES_DIR}: ${left_out} tests or test suites over the real samples (CLI, generated code, unit) are "

@@ -8,7 +8,9 @@ std::atomic<std::uint64_t> gAllocations{0};
 }
 
 namespace scc::bench {
-std::uint64_t allocationCount() { return gAllocations.load(std::memory_order_relaxed); }
+std::uint64_t allocationCount() {
+  return gAllocations.load(std::memory_order_relaxed);
+}
 }  // namespace scc::bench
 
 void* operator new(std::size_t size) {
@@ -16,8 +18,18 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void* operator new[](std::size_t size) {
+  return operator new(size);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}

@@ -55,16 +55,19 @@ void postGo(SccChart& c, Instance& level) {
 }
 
 void report(benchmark::State& state, std::uint64_t allocations) {
-  state.counters["allocs/transition"] =
-      benchmark::Counter(static_cast<double>(allocations) / static_cast<double>(state.iterations()));
+  state.counters["allocs/transition"] = benchmark::Counter(static_cast<double>(allocations) /
+                                                           static_cast<double>(state.iterations()));
 }
 
 void BM_Scc_Deep4Params(benchmark::State& state) {
   SccChart c("Deep");
-  Instance& mid2 = *c.chart->root().activeChildInstance()->activeChildInstance();  // Deep/Outer/Inner
-  for (int i = 0; i < 1000; ++i) postGo(c, mid2);  // warm up: instances and queues exist
+  Instance& mid2 =
+      *c.chart->root().activeChildInstance()->activeChildInstance();  // Deep/Outer/Inner
+  for (int i = 0; i < 1000; ++i)
+    postGo(c, mid2);  // warm up: instances and queues exist
   std::uint64_t before = scc::bench::allocationCount();
-  for (auto _ : state) postGo(c, mid2);
+  for (auto _ : state)
+    postGo(c, mid2);
   report(state, scc::bench::allocationCount() - before);
   if (c.chart->eventsDropped() != 0) state.SkipWithError("events were dropped");
 }
@@ -73,9 +76,11 @@ BENCHMARK(BM_Scc_Deep4Params);
 void BM_Scc_SelfLoop1Int(benchmark::State& state) {
   SccChart c("Loop");
   Instance& top = c.chart->root();
-  for (int i = 0; i < 1000; ++i) postGo(c, top);
+  for (int i = 0; i < 1000; ++i)
+    postGo(c, top);
   std::uint64_t before = scc::bench::allocationCount();
-  for (auto _ : state) postGo(c, top);
+  for (auto _ : state)
+    postGo(c, top);
   report(state, scc::bench::allocationCount() - before);
   if (c.chart->eventsDropped() != 0) state.SkipWithError("events were dropped");
 }
@@ -121,9 +126,11 @@ void BM_Boost_Deep4Params(benchmark::State& state) {
   DeepMachine m;
   m.initiate();
   EvGo go;
-  for (int i = 0; i < 1000; ++i) m.process_event(go);
+  for (int i = 0; i < 1000; ++i)
+    m.process_event(go);
   std::uint64_t before = scc::bench::allocationCount();
-  for (auto _ : state) m.process_event(go);
+  for (auto _ : state)
+    m.process_event(go);
   report(state, scc::bench::allocationCount() - before);
 }
 BENCHMARK(BM_Boost_Deep4Params);
@@ -136,7 +143,9 @@ struct LoopTop : sc::simple_state<LoopTop, LoopMachine, LoopSelf> {
 };
 struct LoopSelf : sc::state<LoopSelf, LoopTop> {
   using reactions = sc::transition<EvGo, LoopSelf>;
-  explicit LoopSelf(my_context ctx) : my_base(ctx), n(context<LoopTop>().n) { benchmark::DoNotOptimize(n); }
+  explicit LoopSelf(my_context ctx) : my_base(ctx), n(context<LoopTop>().n) {
+    benchmark::DoNotOptimize(n);
+  }
   int n;
 };
 
@@ -144,9 +153,11 @@ void BM_Boost_SelfLoop1Int(benchmark::State& state) {
   LoopMachine m;
   m.initiate();
   EvGo go;
-  for (int i = 0; i < 1000; ++i) m.process_event(go);
+  for (int i = 0; i < 1000; ++i)
+    m.process_event(go);
   std::uint64_t before = scc::bench::allocationCount();
-  for (auto _ : state) m.process_event(go);
+  for (auto _ : state)
+    m.process_event(go);
   report(state, scc::bench::allocationCount() - before);
 }
 BENCHMARK(BM_Boost_SelfLoop1Int);

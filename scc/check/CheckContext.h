@@ -18,7 +18,7 @@ struct StateUnderCheck {
 };
 
 class CheckContext {
-public:
+ public:
   CheckContext(const resolve::Workspace& ws, const ValidateOptions& options);
 
   const resolve::Workspace& ws;
@@ -34,7 +34,8 @@ public:
   }
   // The location `offset` bytes into the value of attribute `name` (for errors inside JSON or
   // condition expressions written on one line).
-  [[nodiscard]] SourceLoc attrOffset(SourceLoc element, std::string_view name, std::size_t offset) const;
+  [[nodiscard]] SourceLoc attrOffset(SourceLoc element, std::string_view name,
+                                     std::size_t offset) const;
 
   // The resolution of a substate of a state of `group` (cached).
   const resolve::ResolvedSubstate& resolved(const model::Group& group, const model::Substate& sub);

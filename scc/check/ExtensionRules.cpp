@@ -15,23 +15,26 @@ bool declares(const model::State& state, std::string_view event) {
   return std::find(events.begin(), events.end(), event) != events.end();
 }
 
-void reportUndeclared(CheckContext& ctx, const model::State& state, SourceLoc at, std::string_view what,
-                      const std::string& event) {
+void reportUndeclared(CheckContext& ctx, const model::State& state, SourceLoc at,
+                      std::string_view what, const std::string& event) {
   ctx.report(Rule::ConditionEventUnknown, at,
-             std::string(what) + " fires event '" + event + "', which state '" + state.name + "' does not declare" +
-                 didYouMean(event, state.raisableEvents()))
+             std::string(what) + " fires event '" + event + "', which state '" + state.name +
+                 "' does not declare" + didYouMean(event, state.raisableEvents()))
       .note(state.loc, "declare it in <Events> so that the parent can connect it");
 }
 
 // Where `$name` is written in the literal (the parser keeps only the literal's offset), so the
 // caret points at the parameter rather than at the observer name before it.
-std::size_t argumentOffset(const model::Condition& c, const model::Literal& lit, const model::LiteralArgument& arg) {
+std::size_t argumentOffset(const model::Condition& c, const model::Literal& lit,
+                           const model::LiteralArgument& arg) {
   std::string_view text = c.expression;
   std::string needle = "$" + arg.text;
-  for (std::size_t at = text.find(needle, lit.offset); at != std::string_view::npos; at = text.find(needle, at + 1)) {
+  for (std::size_t at = text.find(needle, lit.offset); at != std::string_view::npos;
+       at = text.find(needle, at + 1)) {
     std::size_t after = at + needle.size();
-    bool wholeName = after == text.size() || !(std::isalnum(static_cast<unsigned char>(text[after])) != 0 ||
-                                               text[after] == '_' || text[after] == '-' || text[after] == ':');
+    bool wholeName =
+        after == text.size() || !(std::isalnum(static_cast<unsigned char>(text[after])) != 0 ||
+                                  text[after] == '_' || text[after] == '-' || text[after] == ':');
     if (wholeName) return at;
   }
   return lit.offset;
@@ -42,7 +45,8 @@ std::size_t argumentOffset(const model::Condition& c, const model::Literal& lit,
 void checkExtensions(CheckContext& ctx, const StateUnderCheck& s) {
   const model::State& state = s.state;
   for (const model::Condition& c : state.conditions) {
-    if (!declares(state, c.event)) reportUndeclared(ctx, state, ctx.attr(c.loc, "event"), "a condition", c.event);
+    if (!declares(state, c.event))
+      reportUndeclared(ctx, state, ctx.attr(c.loc, "event"), "a condition", c.event);
     auto term = model::parseConditionTerm(c.expression);
     if (!term) {
       ctx.report(Rule::ConditionMalformed, ctx.attrOffset(c.loc, "expression", term.error().offset),
@@ -55,16 +59,18 @@ void checkExtensions(CheckContext& ctx, const StateUnderCheck& s) {
         bool known = state.findParameter(model::ParameterKind::Input, arg.text) != nullptr ||
                      state.findParameter(model::ParameterKind::Local, arg.text) != nullptr;
         if (!known) {
-          ctx.report(Rule::ConditionParameterUnknown, ctx.attrOffset(c.loc, "expression", argumentOffset(c, lit, arg)),
-                     "condition refers to '$" + arg.text + "', which is no input or local parameter of '" +
-                         state.name + "'");
+          ctx.report(Rule::ConditionParameterUnknown,
+                     ctx.attrOffset(c.loc, "expression", argumentOffset(c, lit, arg)),
+                     "condition refers to '$" + arg.text +
+                         "', which is no input or local parameter of '" + state.name + "'");
         }
       }
     }
   }
   if (state.timeout) {
     const model::Timeout& t = *state.timeout;
-    if (!declares(state, t.event)) reportUndeclared(ctx, state, ctx.attr(t.loc, "event"), "the timeout", t.event);
+    if (!declares(state, t.event))
+      reportUndeclared(ctx, state, ctx.attr(t.loc, "event"), "the timeout", t.event);
     long long ms = 0;
     auto [ptr, ec] = std::from_chars(t.ms.data(), t.ms.data() + t.ms.size(), ms);
     if (ec != std::errc() || ptr != t.ms.data() + t.ms.size() || ms <= 0) {

@@ -54,7 +54,8 @@ void checkGroupFiles(CheckContext& ctx, const model::Group& group) {
     // Compared as the workspace reads them: "./A.xml" is "A.xml".
     std::string normal = fs::path(e.filename).lexically_normal().string();
     if (auto [it, inserted] = byFile.emplace(normal, &e); !inserted) {
-      ctx.report(Rule::GroupStateListedTwice, at, "group '" + group.name + "' lists '" + e.filename + "' twice")
+      ctx.report(Rule::GroupStateListedTwice, at,
+                 "group '" + group.name + "' lists '" + e.filename + "' twice")
           .note(ctx.attr(it->second->loc, "filename"), "first listed here");
       continue;
     }
@@ -70,7 +71,8 @@ void checkGroupFiles(CheckContext& ctx, const model::Group& group) {
       }
       std::string suggestion = closestMatch(e.filename, present);
       ctx.report(Rule::GroupFileMissing, at,
-                 "group '" + group.name + "' lists state file '" + e.filename + "', which does not exist" +
+                 "group '" + group.name + "' lists state file '" + e.filename +
+                     "', which does not exist" +
                      (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)"))
           .note("looked for " + (group.dir / e.filename).string());
       // The file it names instead is no orphan: it is the one the listing meant.
@@ -82,7 +84,8 @@ void checkGroupFiles(CheckContext& ctx, const model::Group& group) {
     if (e.state->name != expected) {
       ctx.report(Rule::GroupStateNameMismatch, ctx.attr(e.state->loc, "name"),
                  "state file '" + e.filename + "' holds state '" + e.state->name +
-                     "'; the state's name must be the file name without '.xml' ('" + expected + "')")
+                     "'; the state's name must be the file name without '.xml' ('" + expected +
+                     "')")
           .note(at, "listed by group '" + group.name + "' here");
       // Its name is wrong already: a clash with the state that really has that name would
       // only repeat the same mistake.
@@ -102,7 +105,8 @@ void checkGroupFiles(CheckContext& ctx, const model::Group& group) {
     if (suggested.contains(filename)) continue;
     ctx.report(Rule::OrphanStateFile, SourceLoc{o.file, 0, 0, 0},
                "state file '" + filename + "' is not listed by group '" + group.name + "'")
-        .note(group.loc, "add <State filename=\"" + filename + "\"/> to the group, or delete the file");
+        .note(group.loc,
+              "add <State filename=\"" + filename + "\"/> to the group, or delete the file");
   }
 }
 
@@ -114,8 +118,10 @@ void checkProxies(CheckContext& ctx, const model::Group& group) {
     SourceLoc at = ctx.attr(p.loc, "value");
     auto member = model::proxyMember(p.value);
     if (!member) {
-      ctx.report(Rule::ProxyKeyMalformed, at, "proxy '" + p.value + "' is not of the form <Lib>.<member>, e.g. "
-                                              "RobotAPIInterfaces.kinematicUnit");
+      ctx.report(Rule::ProxyKeyMalformed, at,
+                 "proxy '" + p.value +
+                     "' is not of the form <Lib>.<member>, e.g. "
+                     "RobotAPIInterfaces.kinematicUnit");
       continue;
     }
     if (model::findProxy(p.value) == nullptr) {
@@ -138,15 +144,17 @@ void checkUuids(CheckContext& ctx, const std::vector<const model::Group*>& group
       if (!wellFormedUuid(s.uuid)) {
         ctx.report(Rule::UuidMalformed, at(),
                    "uuid '" + s.uuid + "' of state '" + s.name +
-                       "' is not 8-4-4-4-12 upper-case hexadecimal (like 5CC0A17E-0000-4000-8000-000000000001)");
+                       "' is not 8-4-4-4-12 upper-case hexadecimal (like "
+                       "5CC0A17E-0000-4000-8000-000000000001)");
         continue;
       }
       for (const resolve::StateRef& other : ctx.ws.statesWithUuid(s.uuid)) {
         const model::State* o = other.state();
         if (o == &s || o == nullptr || reported.contains(o)) continue;
         ctx.report(Rule::UuidDuplicate, at(),
-                   "state '" + s.name + "' of group '" + g->name + "' has the same uuid as state '" + o->name +
-                       "' of group '" + other.group->name + "'; every state needs its own uuid")
+                   "state '" + s.name + "' of group '" + g->name +
+                       "' has the same uuid as state '" + o->name + "' of group '" +
+                       other.group->name + "'; every state needs its own uuid")
             .note(ctx.attr(o->loc, "uuid"), "the other state is here");
         reported.insert(&s);
       }

@@ -12,21 +12,24 @@ namespace {
 
 std::vector<std::string> knownTypeNames() {
   std::vector<std::string> names;
-  for (int k = static_cast<int>(model::TypeKind::Bool); k <= static_cast<int>(model::TypeKind::DatafieldRef); ++k) {
+  for (int k = static_cast<int>(model::TypeKind::Bool);
+       k <= static_cast<int>(model::TypeKind::DatafieldRef); ++k) {
     names.emplace_back(model::iceIdOf(static_cast<model::TypeKind>(k)));
     names.emplace_back(model::docNameOf(static_cast<model::TypeKind>(k)));
   }
   return names;
 }
 
-void checkDefaults(CheckContext& ctx, const model::State& state, const model::Parameter& p, const model::Type& type) {
+void checkDefaults(CheckContext& ctx, const model::State& state, const model::Parameter& p,
+                   const model::Type& type) {
   std::map<std::string_view, const model::DefaultValue*> byProfile;
   for (const model::DefaultValue& d : p.defaults) {
     std::string_view profile = d.profile ? std::string_view(*d.profile) : std::string_view();
     if (auto [it, inserted] = byProfile.emplace(profile, &d); !inserted) {
       ctx.report(Rule::DefaultProfileDuplicate, ctx.attr(d.loc, "profile"),
                  "parameter '" + p.name + "' has a second default for " +
-                     (profile.empty() ? std::string("all profiles") : "profile '" + std::string(profile) + "'"))
+                     (profile.empty() ? std::string("all profiles")
+                                      : "profile '" + std::string(profile) + "'"))
           .note(it->second->loc, "the first one is here");
     }
     if (d.profile && ctx.ws.profiles().find(*d.profile) == nullptr) {
@@ -48,22 +51,26 @@ void checkDefaults(CheckContext& ctx, const model::State& state, const model::Pa
   }
 }
 
-void checkParameterList(CheckContext& ctx, const model::State& state, const std::vector<model::Parameter>& list,
-                        std::string_view listName) {
+void checkParameterList(CheckContext& ctx, const model::State& state,
+                        const std::vector<model::Parameter>& list, std::string_view listName) {
   static const std::vector<std::string> kTypeNames = knownTypeNames();
   std::map<std::string_view, const model::Parameter*> seen;
   for (const model::Parameter& p : list) {
     if (auto [it, inserted] = seen.emplace(p.name, &p); !inserted) {
       ctx.report(Rule::ParameterDuplicate, ctx.attr(p.loc, "name"),
-                 std::string(listName) + " parameter '" + p.name + "' is declared twice in state '" + state.name + "'")
+                 std::string(listName) + " parameter '" + p.name +
+                     "' is declared twice in state '" + state.name + "'")
           .note(ctx.attr(it->second->loc, "name"), "first declared here");
     }
     model::Type type = p.parsedType();
     if (!type.valid()) {
       ctx.report(Rule::TypeUnknown, ctx.attr(p.loc, "type"),
-                 "parameter '" + p.name + "' has unknown type '" + p.type + "'" + didYouMean(p.type, kTypeNames))
-          .note("types are the ArmarX ids (::armarx::IntVariantData, ...) or short names (int, Map(float), "
-                "List(Vector3), ...); see scc-format(5)");
+                 "parameter '" + p.name + "' has unknown type '" + p.type + "'" +
+                     didYouMean(p.type, kTypeNames))
+          .note(
+              "types are the ArmarX ids (::armarx::IntVariantData, ...) or short names (int, "
+              "Map(float), "
+              "List(Vector3), ...); see scc-format(5)");
     }
     if (!ctx.options.generatedCodeOnly) checkDefaults(ctx, state, p, type);
   }

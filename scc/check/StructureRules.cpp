@@ -19,7 +19,9 @@ void checkReachability(CheckContext& ctx, const StateUnderCheck& s) {
   // A transition into or out of a name that is no substate, or one without a target, was
   // reported (SCC1201, SCC1204); what it cuts off is only unreachable because of it.
   for (const model::Transition& t : state.transitions) {
-    if (t.to.empty() || state.findSubstate(t.to) == nullptr || state.findSubstate(t.from) == nullptr) return;
+    if (t.to.empty() || state.findSubstate(t.to) == nullptr ||
+        state.findSubstate(t.from) == nullptr)
+      return;
   }
   std::set<std::string_view> reached{state.startState->substateName};
   std::deque<std::string_view> queue{state.startState->substateName};
@@ -37,8 +39,10 @@ void checkReachability(CheckContext& ctx, const StateUnderCheck& s) {
                  "end state '" + sub.name + "' of '" + state.name + "' can never be reached");
     } else {
       ctx.report(Rule::SubstateUnreachable, ctx.attr(sub.loc, "name"),
-                 "substate '" + sub.name + "' of '" + state.name + "' is never entered: no transition leads to it "
-                 "from the start state '" + state.startState->substateName + "'");
+                 "substate '" + sub.name + "' of '" + state.name +
+                     "' is never entered: no transition leads to it "
+                     "from the start state '" +
+                     state.startState->substateName + "'");
     }
   }
 }
@@ -66,7 +70,8 @@ void checkRecursion(CheckContext& ctx, const std::vector<const model::Group*>& g
   }
   enum class Color { White, Grey, Black };
   std::map<const model::State*, Color> color;
-  std::vector<std::pair<const model::State*, const model::Substate*>> path;  // state, substate taken
+  std::vector<std::pair<const model::State*, const model::Substate*>>
+      path;  // state, substate taken
   std::set<const model::Substate*> reported;
   std::function<void(const model::State*)> visit = [&](const model::State* st) {
     color[st] = Color::Grey;
@@ -83,9 +88,12 @@ void checkRecursion(CheckContext& ctx, const std::vector<const model::Group*>& g
         }
         cycle += st->name + " -> " + e.to->name;
         ctx.report(Rule::StateRecursion, ctx.attr(e.via->loc, "refuuid"),
-                   "state '" + e.to->name + "' contains itself: " + cycle + " (substate '" + e.via->name + "')")
-            .note("a state cannot be its own substate, directly or through other states; it would never finish "
-                  "entering");
+                   "state '" + e.to->name + "' contains itself: " + cycle + " (substate '" +
+                       e.via->name + "')")
+            .note(
+                "a state cannot be its own substate, directly or through other states; it would "
+                "never finish "
+                "entering");
         continue;
       }
       if (color[e.to] == Color::White) {

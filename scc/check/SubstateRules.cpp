@@ -10,25 +10,29 @@ namespace {
 
 std::string searchedRoots(const resolve::Workspace& ws) {
   std::vector<std::string> roots;
-  for (const auto& r : ws.searchRoots()) roots.push_back(r.string());
+  for (const auto& r : ws.searchRoots())
+    roots.push_back(r.string());
   return join(roots, ", ");
 }
 
 std::vector<std::string> stateNamesOf(const model::Group& g, bool publicOnly) {
   std::vector<std::string> out;
   for (const model::StateEntry& e : g.states) {
-    if (e.state && (!publicOnly || e.visibility() == model::Visibility::Public)) out.push_back(e.state->name);
+    if (e.state && (!publicOnly || e.visibility() == model::Visibility::Public))
+      out.push_back(e.state->name);
   }
   return out;
 }
 
 void reportUnresolved(CheckContext& ctx, const StateUnderCheck& s, const model::Substate& sub,
-                      const resolve::ResolvedSubstate& r, std::set<std::string>& unresolvedGroupsReported) {
+                      const resolve::ResolvedSubstate& r,
+                      std::set<std::string>& unresolvedGroupsReported) {
   using resolve::ResolveStatus;
   switch (r.status) {
     case ResolveStatus::Ok:
     case ResolveStatus::EndState:
-    case ResolveStatus::Dynamic: return;
+    case ResolveStatus::Dynamic:
+      return;
     case ResolveStatus::LocalNotFound: {
       if (ctx.ws.hasUnreadableStates(s.group)) return;  // the unreadable file was reported
       auto& d = ctx.report(Rule::LocalStateUnresolved, ctx.attr(sub.loc, "refuuid"),
@@ -37,7 +41,8 @@ void reportUnresolved(CheckContext& ctx, const StateUnderCheck& s, const model::
       for (const resolve::StateRef& other : ctx.ws.statesWithUuid(sub.refuuid)) {
         d.note(ctx.attr(other.state()->loc, "uuid"),
                "state '" + other.state()->name + "' of group '" + other.group->name +
-                   "' has this uuid; to use it here, make the substate a RemoteState with proxyName=\"" +
+                   "' has this uuid; to use it here, make the substate a RemoteState with "
+                   "proxyName=\"" +
                    other.group->offererName() + "\"");
       }
       return;
@@ -71,14 +76,14 @@ void reportUnresolved(CheckContext& ctx, const StateUnderCheck& s, const model::
     }
     case ResolveStatus::StateNotFound:
       ctx.report(Rule::RemoteStateUnresolved, ctx.attr(sub.loc, "refuuid"),
-                 "RemoteState '" + sub.name + "' refers to uuid '" + sub.refuuid + "', which is no state of group '" +
-                     r.groupName + "'")
+                 "RemoteState '" + sub.name + "' refers to uuid '" + sub.refuuid +
+                     "', which is no state of group '" + r.groupName + "'")
           .note(r.group->loc, "its public states: " + quotedList(stateNamesOf(*r.group, true)));
       return;
     case ResolveStatus::NotPublic:
       ctx.report(Rule::RemoteStateNotPublic, ctx.attr(sub.loc, "refuuid"),
-                 "RemoteState '" + sub.name + "' refers to state '" + r.target.state()->name + "' of group '" +
-                     r.groupName + "', which is not public")
+                 "RemoteState '" + sub.name + "' refers to state '" + r.target.state()->name +
+                     "' of group '" + r.groupName + "', which is not public")
           .note(r.target.entry->loc, "make it public in its group: visibility=\"public\"");
       return;
   }
@@ -101,24 +106,27 @@ void checkSubstates(CheckContext& ctx, const StateUnderCheck& s) {
 
   if (!state.hasSubstates()) {
     if (state.startState) {
-      ctx.report(Rule::StartStateWithoutSubstates, state.startState->loc,
-                 "state '" + state.name + "' has a StartState but no substates; remove the StartState");
+      ctx.report(
+          Rule::StartStateWithoutSubstates, state.startState->loc,
+          "state '" + state.name + "' has a StartState but no substates; remove the StartState");
     }
     return;
   }
   if (!state.startState) {
     ctx.report(Rule::StartStateMissing, state.loc,
-               "state '" + state.name + "' has substates but no StartState; add <StartState substateName=\"...\"/>");
+               "state '" + state.name +
+                   "' has substates but no StartState; add <StartState substateName=\"...\"/>");
     return;
   }
   const model::StartState& start = *state.startState;
   const model::Substate* first = state.findSubstate(start.substateName);
   if (first == nullptr) {
     std::vector<std::string> candidates;
-    for (const model::Substate& sub : state.substates) candidates.push_back(sub.name);
+    for (const model::Substate& sub : state.substates)
+      candidates.push_back(sub.name);
     ctx.report(Rule::StartStateUnknown, ctx.attr(start.loc, "substateName"),
-               "StartState names '" + start.substateName + "', which is no substate of '" + state.name + "'" +
-                   didYouMean(start.substateName, candidates));
+               "StartState names '" + start.substateName + "', which is no substate of '" +
+                   state.name + "'" + didYouMean(start.substateName, candidates));
   } else if (first->isEnd()) {
     ctx.report(Rule::LocalStateIsEnd, ctx.attr(start.loc, "substateName"),
                "the start state '" + first->name + "' is an end state: '" + state.name +

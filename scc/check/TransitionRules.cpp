@@ -11,7 +11,8 @@ namespace scc::check {
 void checkTransitions(CheckContext& ctx, const StateUnderCheck& s) {
   const model::State& state = s.state;
   std::vector<std::string> substateNames;
-  for (const model::Substate& sub : state.substates) substateNames.push_back(sub.name);
+  for (const model::Substate& sub : state.substates)
+    substateNames.push_back(sub.name);
 
   std::map<std::pair<std::string_view, std::string_view>, const model::Transition*> seen;
   // (substate, event) pairs that a misspelt transition most likely meant to connect: the
@@ -23,12 +24,14 @@ void checkTransitions(CheckContext& ctx, const StateUnderCheck& s) {
     if (from == nullptr) {
       std::string suggestion = closestMatch(t.from, substateNames);
       ctx.report(Rule::TransitionUnknownSubstate, ctx.attr(t.loc, "from"),
-                 label + ": '" + t.from + "' is no substate of '" + state.name + "'" + didYouMean(t.from, substateNames))
+                 label + ": '" + t.from + "' is no substate of '" + state.name + "'" +
+                     didYouMean(t.from, substateNames))
           .note("transitions connect only sibling substates of one state");
       if (!suggestion.empty()) meant.emplace(suggestion, t.eventName);
     }
     if (t.to.empty()) {
-      ctx.report(Rule::TransitionDetached, t.loc, label + " has no target (a detached transition); give it a 'to'");
+      ctx.report(Rule::TransitionDetached, t.loc,
+                 label + " has no target (a detached transition); give it a 'to'");
     } else if (state.findSubstate(t.to) == nullptr) {
       ctx.report(Rule::TransitionUnknownSubstate, ctx.attr(t.loc, "to"),
                  label + " goes to '" + t.to + "', which is no substate of '" + state.name + "'" +
@@ -36,15 +39,18 @@ void checkTransitions(CheckContext& ctx, const StateUnderCheck& s) {
           .note("transitions connect only sibling substates of one state");
     }
     if (from == nullptr) continue;
-    if (auto [it, inserted] = seen.emplace(std::pair{std::string_view(t.from), std::string_view(t.eventName)}, &t);
+    if (auto [it, inserted] =
+            seen.emplace(std::pair{std::string_view(t.from), std::string_view(t.eventName)}, &t);
         !inserted) {
       ctx.report(Rule::TransitionDuplicate, t.loc,
-                 "a second transition leaves '" + t.from + "' on event '" + t.eventName + "'; only one can be taken")
+                 "a second transition leaves '" + t.from + "' on event '" + t.eventName +
+                     "'; only one can be taken")
           .note(it->second->loc, "the first one is here");
     }
     if (from->isEnd()) {
       ctx.report(Rule::TransitionFromEndState, ctx.attr(t.loc, "from"),
-                 label + " leaves end state '" + t.from + "'; reaching an end state ends '" + state.name + "'");
+                 label + " leaves end state '" + t.from + "'; reaching an end state ends '" +
+                     state.name + "'");
       continue;
     }
     const model::State* source = ctx.targetState(s.group, *from);
@@ -52,8 +58,8 @@ void checkTransitions(CheckContext& ctx, const StateUnderCheck& s) {
     std::vector<std::string> events = source->raisableEvents();
     if (std::find(events.begin(), events.end(), t.eventName) == events.end()) {
       ctx.report(Rule::TransitionEventUnknown, ctx.attr(t.loc, "eventName"),
-                 "substate '" + t.from + "' (state '" + source->name + "') cannot raise event '" + t.eventName +
-                     "'" + didYouMean(t.eventName, events))
+                 "substate '" + t.from + "' (state '" + source->name + "') cannot raise event '" +
+                     t.eventName + "'" + didYouMean(t.eventName, events))
           .note("it raises " + quotedList(events));
       if (std::string suggestion = closestMatch(t.eventName, events); !suggestion.empty()) {
         meant.emplace(t.from, suggestion);
@@ -71,7 +77,8 @@ void checkTransitions(CheckContext& ctx, const StateUnderCheck& s) {
       if (seen.contains({std::string_view(sub.name), std::string_view(event)})) continue;
       if (meant.contains({sub.name, event})) continue;
       ctx.report(Rule::TransitionDetached, ctx.attr(sub.loc, "name"),
-                 "event '" + event + "' of substate '" + sub.name + "' has no transition (a detached transition)")
+                 "event '" + event + "' of substate '" + sub.name +
+                     "' has no transition (a detached transition)")
           .note("connect it to another substate, to an end state or back to '" + sub.name + "'");
     }
   }

@@ -52,7 +52,8 @@ const std::vector<CheckContext::ProfileCheck>& CheckContext::profilesToCheck(
   std::vector<ProfileCheck>& out = it->second;
   for (const std::string& name : ws.profiles().names()) {
     ProfileCheck c = check(name);
-    if (std::any_of(c.lineage.begin(), c.lineage.end(), [&](const std::string& l) { return named.count(l) != 0; }))
+    if (std::any_of(c.lineage.begin(), c.lineage.end(),
+                    [&](const std::string& l) { return named.count(l) != 0; }))
       out.push_back(std::move(c));
   }
   for (const std::string& name : named) {
@@ -62,7 +63,8 @@ const std::vector<CheckContext::ProfileCheck>& CheckContext::profilesToCheck(
   return out;
 }
 
-SourceLoc CheckContext::attrOffset(SourceLoc element, std::string_view name, std::size_t offset) const {
+SourceLoc CheckContext::attrOffset(SourceLoc element, std::string_view name,
+                                   std::size_t offset) const {
   SourceLoc loc = attr(element, name);
   if (loc.offset == element.offset) return loc;  // attribute not found
   // `offset` counts bytes of the value as the parser saw it; the file holds it escaped
@@ -79,16 +81,19 @@ SourceLoc CheckContext::attrOffset(SourceLoc element, std::string_view name, std
   return sources.locationOf(loc.file, raw);
 }
 
-const resolve::ResolvedSubstate& CheckContext::resolved(const model::Group& group, const model::Substate& sub) {
+const resolve::ResolvedSubstate& CheckContext::resolved(const model::Group& group,
+                                                        const model::Substate& sub) {
   auto it = cache_.find(&sub);
   if (it == cache_.end()) it = cache_.emplace(&sub, resolve::resolveSubstate(ws, group, sub)).first;
   return it->second;
 }
 
-const model::State* CheckContext::targetState(const model::Group& group, const model::Substate& sub) {
+const model::State* CheckContext::targetState(const model::Group& group,
+                                              const model::Substate& sub) {
   const resolve::ResolvedSubstate& r = resolved(group, sub);
-  return r.status == resolve::ResolveStatus::Ok || r.status == resolve::ResolveStatus::NotPublic ? r.target.state()
-                                                                                                 : nullptr;
+  return r.status == resolve::ResolveStatus::Ok || r.status == resolve::ResolveStatus::NotPublic
+             ? r.target.state()
+             : nullptr;
 }
 
 std::string typeLabel(const model::Parameter& p) {
@@ -101,7 +106,8 @@ void validate(const resolve::Workspace& ws, const std::vector<const model::Group
   CheckContext ctx(ws, options);
   if (options.profile && ws.profiles().find(*options.profile) == nullptr) {
     ctx.report(Rule::ProfileUnknown, SourceLoc{},
-               "--profile '" + *options.profile + "' is not defined by any profiles file on the package path" +
+               "--profile '" + *options.profile +
+                   "' is not defined by any profiles file on the package path" +
                    didYouMean(*options.profile, ws.profiles().names()));
     return;
   }

@@ -13,7 +13,8 @@ struct TemplateSet::Impl {
 TemplateSet::TemplateSet() : impl_(std::make_unique<Impl>()) {}
 TemplateSet::~TemplateSet() = default;
 
-std::unique_ptr<TemplateSet> TemplateSet::load(const fs::path& dir, SourceManager& sources, DiagnosticEngine& diags) {
+std::unique_ptr<TemplateSet> TemplateSet::load(const fs::path& dir, SourceManager& sources,
+                                               DiagnosticEngine& diags) {
   auto set = std::unique_ptr<TemplateSet>(new TemplateSet());
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
@@ -31,26 +32,33 @@ std::unique_ptr<TemplateSet> TemplateSet::load(const fs::path& dir, SourceManage
     }
     auto t = std::make_unique<kainjow::mustache::mustache>(std::string(sources.contents(*file)));
     if (!t->is_valid()) {
-      diags.report(Rule::IoUnreadable, SourceLoc{*file, 0, 0, 0}, "template does not parse: " + t->error_message());
+      diags.report(Rule::IoUnreadable, SourceLoc{*file, 0, 0, 0},
+                   "template does not parse: " + t->error_message());
       ok = false;
       continue;
     }
     set->impl_->templates.emplace(item.path().stem().string(), std::move(t));
   }
-  for (const char* required : {"state.generated.h", "context.generated.h", "plugin.generated.cpp", "skeleton.h",
-                               "skeleton.cpp", "clang-format"}) {
+  for (const char* required : {"state.generated.h", "context.generated.h", "plugin.generated.cpp",
+                               "skeleton.h", "skeleton.cpp", "clang-format"}) {
     if (!set->has(required)) {
-      diags.report(Rule::IoUnreadable, SourceLoc{sources.addPath((dir / (std::string(required) + ".mustache")).string()), 0, 0, 0},
-                   "template missing: scc generate needs it");
+      diags.report(
+          Rule::IoUnreadable,
+          SourceLoc{sources.addPath((dir / (std::string(required) + ".mustache")).string()), 0, 0,
+                    0},
+          "template missing: scc generate needs it");
       ok = false;
     }
   }
   return ok ? std::move(set) : nullptr;
 }
 
-bool TemplateSet::has(const std::string& name) const { return impl_->templates.contains(name); }
+bool TemplateSet::has(const std::string& name) const {
+  return impl_->templates.contains(name);
+}
 
-std::string TemplateSet::render(const std::string& name, const kainjow::mustache::data& data) const {
+std::string TemplateSet::render(const std::string& name,
+                                const kainjow::mustache::data& data) const {
   auto it = impl_->templates.find(name);
   if (it == impl_->templates.end()) return {};
   return it->second->render(data);

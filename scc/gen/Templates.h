@@ -13,16 +13,17 @@
 namespace scc::gen {
 
 class TemplateSet {
-public:
+ public:
   // Loads every *.mustache file of `dir`; reports unreadable or malformed templates.
   static std::unique_ptr<TemplateSet> load(const std::filesystem::path& dir, SourceManager& sources,
                                            DiagnosticEngine& diags);
   ~TemplateSet();
   [[nodiscard]] bool has(const std::string& name) const;
   // Renders template `name` ("state.generated.h") with the data.
-  [[nodiscard]] std::string render(const std::string& name, const kainjow::mustache::data& data) const;
+  [[nodiscard]] std::string render(const std::string& name,
+                                   const kainjow::mustache::data& data) const;
 
-private:
+ private:
   TemplateSet();
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -36,16 +36,19 @@ SourceLoc droppedContentLoc(const xmlNode* dropped, FileId file, const SourceMan
 
 }  // namespace
 
-std::optional<std::string> canonicalText(FileId file, const SourceManager& sources, DiagnosticEngine& diags) {
+std::optional<std::string> canonicalText(FileId file, const SourceManager& sources,
+                                         DiagnosticEngine& diags) {
   auto root = rootElementName(file, sources);
   {
     detail::DocPtr doc = detail::parseXml(file, sources, diags);
     if (!doc) return std::nullopt;
     if (const xmlNode* dropped = findDroppedContent(doc->children)) {
       SourceLoc loc = droppedContentLoc(dropped, file, sources);
-      diags.report(Rule::NotCanonical, loc,
-                   std::string(dropped->type == XML_COMMENT_NODE ? "an XML comment" : "a processing instruction") +
-                       " would be lost by rewriting this file; scc format leaves the file unchanged")
+      diags
+          .report(Rule::NotCanonical, loc,
+                  std::string(dropped->type == XML_COMMENT_NODE ? "an XML comment"
+                                                                : "a processing instruction") +
+                      " would be lost by rewriting this file; scc format leaves the file unchanged")
           .note("move the text into a <Description> element, or remove it");
       return std::nullopt;
     }
@@ -60,11 +63,13 @@ std::optional<std::string> canonicalText(FileId file, const SourceManager& sourc
   }
   if (root == "Profiles") {
     model::ProfileTree tree;
-    return readProfiles(file, sources, diags, tree) ? std::optional(writeProfiles(tree)) : std::nullopt;
+    return readProfiles(file, sources, diags, tree) ? std::optional(writeProfiles(tree))
+                                                    : std::nullopt;
   }
-  diags.report(Rule::XmlWrongRoot, SourceLoc{file, 1, 1, 0},
-               "not a statechart file: expected a <State>, <StatechartGroup> or <Profiles> root element" +
-                   (root ? ", found <" + *root + ">" : std::string()));
+  diags.report(
+      Rule::XmlWrongRoot, SourceLoc{file, 1, 1, 0},
+      "not a statechart file: expected a <State>, <StatechartGroup> or <Profiles> root element" +
+          (root ? ", found <" + *root + ">" : std::string()));
   return std::nullopt;
 }
 

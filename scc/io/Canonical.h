@@ -11,6 +11,7 @@ namespace scc::io {
 // Canonical text of a state, group or profiles file. Nullopt (with diagnostics) if the file
 // does not read, or holds something the canonical form would drop (XML comments, processing
 // instructions): scc never loses what a user wrote.
-std::optional<std::string> canonicalText(FileId file, const SourceManager& sources, DiagnosticEngine& diags);
+std::optional<std::string> canonicalText(FileId file, const SourceManager& sources,
+                                         DiagnosticEngine& diags);
 
 }  // namespace scc::io

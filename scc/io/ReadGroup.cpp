@@ -10,17 +10,18 @@ namespace {
 
 using namespace detail;
 
-void readProfileNode(const xmlNode* node, std::string_view parent, LocationCursor& cursor, FileId file,
-                     DiagnosticEngine& diags, model::ProfileTree& tree) {
+void readProfileNode(const xmlNode* node, std::string_view parent, LocationCursor& cursor,
+                     FileId file, DiagnosticEngine& diags, model::ProfileTree& tree) {
   SourceLoc loc = cursor.locate(node);
   std::string profileName = attributeOr(node, "name");
   const model::Profile* conflict = nullptr;
   tree.add(parent, profileName, loc, &conflict);
   if (conflict != nullptr) {
-    auto& d = diags.report(Rule::ProfileConflict, loc,
-                           "profile '" + profileName + "' is defined under '" + std::string(parent) +
-                               "' here but under '" + (conflict->parent ? conflict->parent->name : "Root") +
-                               "' elsewhere");
+    auto& d =
+        diags.report(Rule::ProfileConflict, loc,
+                     "profile '" + profileName + "' is defined under '" + std::string(parent) +
+                         "' here but under '" +
+                         (conflict->parent ? conflict->parent->name : "Root") + "' elsewhere");
     if (conflict->loc.valid()) d.note(conflict->loc, "first defined here");
     (void)file;
   }
@@ -36,7 +37,8 @@ void readProfileNode(const xmlNode* node, std::string_view parent, LocationCurso
 
 }  // namespace
 
-std::unique_ptr<model::Group> readGroup(FileId file, const SourceManager& sources, DiagnosticEngine& diags) {
+std::unique_ptr<model::Group> readGroup(FileId file, const SourceManager& sources,
+                                        DiagnosticEngine& diags) {
   DocPtr doc = parseXml(file, sources, diags);
   if (!doc) return nullptr;
   const xmlNode* root = xmlDocGetRootElement(doc.get());
@@ -61,7 +63,8 @@ std::unique_ptr<model::Group> readGroup(FileId file, const SourceManager& source
     } else if (tag == "Configurations") {
       group->configurationsPresent = true;
       for (const xmlNode* p = firstElement(c); p != nullptr; p = nextElement(p)) {
-        group->configurations.push_back({attributeOr(p, "profileName"), textContent(p), cursor.locate(p)});
+        group->configurations.push_back(
+            {attributeOr(p, "profileName"), textContent(p), cursor.locate(p)});
       }
     } else if (tag == "State") {
       model::StateEntry entry;
@@ -74,7 +77,8 @@ std::unique_ptr<model::Group> readGroup(FileId file, const SourceManager& source
   return group;
 }
 
-bool readProfiles(FileId file, const SourceManager& sources, DiagnosticEngine& diags, model::ProfileTree& tree) {
+bool readProfiles(FileId file, const SourceManager& sources, DiagnosticEngine& diags,
+                  model::ProfileTree& tree) {
   DocPtr doc = parseXml(file, sources, diags);
   if (!doc) return false;
   const xmlNode* root = xmlDocGetRootElement(doc.get());

@@ -12,7 +12,7 @@ namespace {
 using namespace detail;
 
 class StateBuilder {
-public:
+ public:
   StateBuilder(FileId file, const SourceManager& sources) : cursor_(file, sources) {}
 
   std::shared_ptr<model::State> build(const xmlNode* root) {
@@ -44,16 +44,18 @@ public:
       } else if (tag == "Conditions") {
         state->conditionsPresent = true;
         for (const xmlNode* e = firstElement(c); e != nullptr; e = nextElement(e)) {
-          state->conditions.push_back({attributeOr(e, "event"), attributeOr(e, "expression"), cursor_.locate(e)});
+          state->conditions.push_back(
+              {attributeOr(e, "event"), attributeOr(e, "expression"), cursor_.locate(e)});
         }
       } else if (tag == "Timeout") {
-        state->timeout = model::Timeout{attributeOr(c, "event"), attributeOr(c, "ms"), cursor_.loc()};
+        state->timeout =
+            model::Timeout{attributeOr(c, "event"), attributeOr(c, "ms"), cursor_.loc()};
       }
     }
     return state;
   }
 
-private:
+ private:
   // A cursor that remembers the last location it computed.
   struct Cursor {
     Cursor(FileId file, const SourceManager& sources) : impl(file, sources) {}
@@ -195,7 +197,8 @@ private:
 
 }  // namespace
 
-std::shared_ptr<model::State> readState(FileId file, const SourceManager& sources, DiagnosticEngine& diags) {
+std::shared_ptr<model::State> readState(FileId file, const SourceManager& sources,
+                                        DiagnosticEngine& diags) {
   DocPtr doc = parseXml(file, sources, diags);
   if (!doc) return nullptr;
   const xmlNode* root = xmlDocGetRootElement(doc.get());

@@ -59,7 +59,10 @@ void writeMappings(XmlOut& x, std::string_view tag, const model::ParameterMappin
   }
   x.openList(tag);
   for (const model::ParameterMapping& m : mappings) {
-    x.open("ParameterMapping").attr("sourceType", m.sourceTypeText).attr("from", m.from).attr("to", m.to);
+    x.open("ParameterMapping")
+        .attr("sourceType", m.sourceTypeText)
+        .attr("from", m.from)
+        .attr("to", m.to);
     if (m.convert) x.attr("convert", *m.convert);
     if (m.value) x.attr("value", *m.value, '\'');
     x.closeEmpty();
@@ -90,14 +93,22 @@ void writeSubstates(XmlOut& x, const std::vector<model::Substate>& substates) {
     const model::Substate& s = *substate;
     x.open(model::substateElementName(s.kind)).attr("name", s.name);
     switch (s.kind) {
-      case model::SubstateKind::Local: x.attr("refuuid", s.refuuid); break;
-      case model::SubstateKind::Remote: x.attr("refuuid", s.refuuid).attr("proxyName", s.proxyName); break;
-      case model::SubstateKind::End: x.attr("event", s.event); break;
-      case model::SubstateKind::DynamicRemote: break;
+      case model::SubstateKind::Local:
+        x.attr("refuuid", s.refuuid);
+        break;
+      case model::SubstateKind::Remote:
+        x.attr("refuuid", s.refuuid).attr("proxyName", s.proxyName);
+        break;
+      case model::SubstateKind::End:
+        x.attr("event", s.event);
+        break;
+      case model::SubstateKind::DynamicRemote:
+        break;
     }
     if (!s.layout.left.empty()) x.attr("left", s.layout.left);
     if (!s.layout.top.empty()) x.attr("top", s.layout.top);
-    if (!s.layout.boundingSquareSize.empty()) x.attr("boundingSquareSize", s.layout.boundingSquareSize);
+    if (!s.layout.boundingSquareSize.empty())
+      x.attr("boundingSquareSize", s.layout.boundingSquareSize);
     x.closeEmpty();
   }
   x.close("Substates");
@@ -171,7 +182,8 @@ std::string writeState(const model::State& s) {
       x.close("Conditions");
     }
   }
-  if (s.timeout) x.open("Timeout").attr("event", s.timeout->event).attr("ms", s.timeout->ms).closeEmpty();
+  if (s.timeout)
+    x.open("Timeout").attr("event", s.timeout->event).attr("ms", s.timeout->ms).closeEmpty();
   x.close("State");
   return x.finish();
 }
@@ -185,7 +197,8 @@ std::string writeGroup(const model::Group& g) {
     x.emptyList("Proxies");
   } else {
     x.openList("Proxies");
-    for (const model::Proxy& p : g.proxies) x.open("Proxy").attr("value", p.value).closeEmpty();
+    for (const model::Proxy& p : g.proxies)
+      x.open("Proxy").attr("value", p.value).closeEmpty();
     x.close("Proxies");
   }
   if (g.configurationsPresent || !g.configurations.empty()) {
@@ -194,7 +207,9 @@ std::string writeGroup(const model::Group& g) {
     } else {
       x.openList("Configurations");
       for (const model::Configuration& c : g.configurations) {
-        x.open("Configuration").attr("profileName", c.profileName).textContent("Configuration", c.text);
+        x.open("Configuration")
+            .attr("profileName", c.profileName)
+            .textContent("Configuration", c.text);
       }
       x.close("Configurations");
     }
@@ -218,11 +233,14 @@ std::string writeProfiles(const model::ProfileTree& tree) {
       return;
     }
     x.endOpen();
-    for (const std::string& pkg : p.packages) x.open("Package").attr("name", pkg).closeEmpty();
-    for (const model::Profile* c : p.children) write(*c);
+    for (const std::string& pkg : p.packages)
+      x.open("Package").attr("name", pkg).closeEmpty();
+    for (const model::Profile* c : p.children)
+      write(*c);
     x.close("Profile");
   };
-  for (const model::Profile* c : tree.root().children) write(*c);
+  for (const model::Profile* c : tree.root().children)
+    write(*c);
   x.close("Profiles");
   return x.finish();
 }

@@ -41,7 +41,7 @@ bool isIdentChar(char c) {
 }
 
 class Parser {
-public:
+ public:
   explicit Parser(std::string_view text) : text_(text) {}
 
   ConditionTerm parse() {
@@ -49,7 +49,8 @@ public:
     if (pos_ == text_.size()) fail("the condition is empty");
     parseOr();
     skipSpace();
-    if (pos_ != text_.size()) fail("unexpected '" + std::string(1, text_[pos_]) + "'; expected '&&', '||' or the end");
+    if (pos_ != text_.size())
+      fail("unexpected '" + std::string(1, text_[pos_]) + "'; expected '&&', '||' or the end");
     return std::move(term_);
   }
 
@@ -66,11 +67,12 @@ public:
 
   [[nodiscard]] bool atEnd() const { return pos_ == text_.size(); }
 
-private:
+ private:
   [[noreturn]] void fail(std::string message) { throw ParseError{std::move(message), pos_}; }
 
   void skipSpace() {
-    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_])) != 0) ++pos_;
+    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_])) != 0)
+      ++pos_;
   }
 
   bool consume(std::string_view token) {
@@ -89,14 +91,16 @@ private:
 
   std::uint32_t parseOr() {
     std::vector<std::uint32_t> parts{parseAnd()};
-    while (consume("||")) parts.push_back(parseAnd());
+    while (consume("||"))
+      parts.push_back(parseAnd());
     if (parts.size() == 1) return parts.front();
     return addNode({ConditionTerm::Op::Or, 0, std::move(parts)});
   }
 
   std::uint32_t parseAnd() {
     std::vector<std::uint32_t> parts{parseUnary()};
-    while (consume("&&")) parts.push_back(parseUnary());
+    while (consume("&&"))
+      parts.push_back(parseUnary());
     if (parts.size() == 1) return parts.front();
     return addNode({ConditionTerm::Op::And, 0, std::move(parts)});
   }
@@ -138,8 +142,11 @@ private:
       return s;
     }
     std::size_t start = pos_;
-    while (pos_ < text_.size() && isIdentChar(text_[pos_])) ++pos_;
-    if (start == pos_) fail(pos_ < text_.size() ? "expected a name, found '" + std::string(1, text_[pos_]) + "'" : "expected a name");
+    while (pos_ < text_.size() && isIdentChar(text_[pos_]))
+      ++pos_;
+    if (start == pos_)
+      fail(pos_ < text_.size() ? "expected a name, found '" + std::string(1, text_[pos_]) + "'"
+                               : "expected a name");
     return std::string(text_.substr(start, pos_ - start));
   }
 
@@ -150,8 +157,10 @@ private:
     std::vector<std::string> segments = parseSegments();
     if (segments.size() != 3) {
       pos_ = lit.offset;
-      fail("a literal starts with Observer.channel.datafield (three names separated by '.'), found " +
-           std::to_string(segments.size()) + (segments.size() == 1 ? " name" : " names"));
+      fail(
+          "a literal starts with Observer.channel.datafield (three names separated by '.'), "
+          "found " +
+          std::to_string(segments.size()) + (segments.size() == 1 ? " name" : " names"));
     }
     lit.field = {segments[0], segments[1], segments[2]};
     skipSpace();
@@ -161,7 +170,8 @@ private:
     if (!kind) {
       pos_ = checkAt;
       std::string known;
-      for (const CheckInfo& c : kChecks) known += (known.empty() ? "" : ", ") + std::string(c.name);
+      for (const CheckInfo& c : kChecks)
+        known += (known.empty() ? "" : ", ") + std::string(c.name);
       fail("unknown check '" + check + "'; the checks are " + known);
     }
     lit.check = *kind;
@@ -179,7 +189,8 @@ private:
            (checkArity(lit.check) == 1 ? "" : "s") + ", found " + std::to_string(lit.args.size()));
     }
     term_.literals.push_back(std::move(lit));
-    return addNode({ConditionTerm::Op::Literal, static_cast<std::uint32_t>(term_.literals.size() - 1), {}});
+    return addNode(
+        {ConditionTerm::Op::Literal, static_cast<std::uint32_t>(term_.literals.size() - 1), {}});
   }
 
   LiteralArgument parseArgument() {
@@ -190,7 +201,8 @@ private:
     if (c == '$') {
       ++pos_;
       std::size_t start = pos_;
-      while (pos_ < text_.size() && isIdentChar(text_[pos_])) ++pos_;
+      while (pos_ < text_.size() && isIdentChar(text_[pos_]))
+        ++pos_;
       if (start == pos_) fail("expected a parameter name after '$'");
       arg.kind = LiteralArgument::Kind::Parameter;
       arg.text = std::string(text_.substr(start, pos_ - start));
@@ -228,8 +240,10 @@ private:
 bool evaluateNode(const ConditionTerm& term, std::uint32_t index, const std::vector<bool>& values) {
   const ConditionTerm::Node& n = term.nodes[index];
   switch (n.op) {
-    case ConditionTerm::Op::Literal: return values[n.literal];
-    case ConditionTerm::Op::Not: return !evaluateNode(term, n.children[0], values);
+    case ConditionTerm::Op::Literal:
+      return values[n.literal];
+    case ConditionTerm::Op::Not:
+      return !evaluateNode(term, n.children[0], values);
     case ConditionTerm::Op::And:
       for (std::uint32_t c : n.children) {
         if (!evaluateNode(term, c, values)) return false;
@@ -253,9 +267,13 @@ std::optional<CheckKind> parseCheckKind(std::string_view name) {
   return std::nullopt;
 }
 
-std::string_view checkKindName(CheckKind kind) { return kChecks[static_cast<std::size_t>(kind)].name; }
+std::string_view checkKindName(CheckKind kind) {
+  return kChecks[static_cast<std::size_t>(kind)].name;
+}
 
-std::size_t checkArity(CheckKind kind) { return kChecks[static_cast<std::size_t>(kind)].arity; }
+std::size_t checkArity(CheckKind kind) {
+  return kChecks[static_cast<std::size_t>(kind)].arity;
+}
 
 bool ConditionTerm::evaluate(const std::vector<bool>& literalValues) const {
   return !nodes.empty() && evaluateNode(*this, root(), literalValues);

@@ -18,7 +18,17 @@
 namespace scc::model {
 
 enum class CheckKind : std::uint8_t {
-  Equals, Larger, Smaller, InRange, Approx, MagnitudeLarger, MagnitudeSmaller, PoseDistance, Updated, Changed, Valid,
+  Equals,
+  Larger,
+  Smaller,
+  InRange,
+  Approx,
+  MagnitudeLarger,
+  MagnitudeSmaller,
+  PoseDistance,
+  Updated,
+  Changed,
+  Valid,
 };
 
 std::optional<CheckKind> parseCheckKind(std::string_view name);
@@ -52,7 +62,7 @@ struct ConditionTerm {
   enum class Op : std::uint8_t { Literal, And, Or, Not };
   struct Node {
     Op op = Op::Literal;
-    std::uint32_t literal = 0;          // index into literals (Op::Literal)
+    std::uint32_t literal = 0;            // index into literals (Op::Literal)
     std::vector<std::uint32_t> children;  // indices into nodes
   };
   std::vector<Literal> literals;

@@ -11,14 +11,19 @@ constexpr std::array kConversions = {
     ConversionInfo{ConversionKind::ToInt, "toInt", "float or double to int (rounded to nearest)"},
     ConversionInfo{ConversionKind::ToString, "toString", "bool, int, float or double to its text"},
     ConversionInfo{ConversionKind::StripFrame, "stripFrame",
-                   "FramedPosition/FramedDirection to Vector3, FramedOrientation to Quaternion, FramedPose to Pose"},
+                   "FramedPosition/FramedDirection to Vector3, FramedOrientation to Quaternion, "
+                   "FramedPose to Pose"},
 };
 
-bool isNumber(TypeKind k) { return k == TypeKind::Int || k == TypeKind::Float || k == TypeKind::Double; }
+bool isNumber(TypeKind k) {
+  return k == TypeKind::Int || k == TypeKind::Float || k == TypeKind::Double;
+}
 
 }  // namespace
 
-std::span<const ConversionInfo> knownConversions() { return kConversions; }
+std::span<const ConversionInfo> knownConversions() {
+  return kConversions;
+}
 
 std::optional<ConversionKind> findConversion(std::string_view name) {
   for (const ConversionInfo& c : kConversions) {
@@ -30,18 +35,26 @@ std::optional<ConversionKind> findConversion(std::string_view name) {
 Type convertedType(ConversionKind kind, const Type& from) {
   if (from.isContainer()) return {};
   switch (kind) {
-    case ConversionKind::ToFloat: return isNumber(from.kind) ? Type::single(TypeKind::Float) : Type{};
-    case ConversionKind::ToDouble: return isNumber(from.kind) ? Type::single(TypeKind::Double) : Type{};
-    case ConversionKind::ToInt: return isNumber(from.kind) ? Type::single(TypeKind::Int) : Type{};
+    case ConversionKind::ToFloat:
+      return isNumber(from.kind) ? Type::single(TypeKind::Float) : Type{};
+    case ConversionKind::ToDouble:
+      return isNumber(from.kind) ? Type::single(TypeKind::Double) : Type{};
+    case ConversionKind::ToInt:
+      return isNumber(from.kind) ? Type::single(TypeKind::Int) : Type{};
     case ConversionKind::ToString:
-      return isNumber(from.kind) || from.kind == TypeKind::Bool ? Type::single(TypeKind::String) : Type{};
+      return isNumber(from.kind) || from.kind == TypeKind::Bool ? Type::single(TypeKind::String)
+                                                                : Type{};
     case ConversionKind::StripFrame:
       switch (from.kind) {
         case TypeKind::FramedPosition:
-        case TypeKind::FramedDirection: return Type::single(TypeKind::Vector3);
-        case TypeKind::FramedOrientation: return Type::single(TypeKind::Quaternion);
-        case TypeKind::FramedPose: return Type::single(TypeKind::Pose);
-        default: return {};
+        case TypeKind::FramedDirection:
+          return Type::single(TypeKind::Vector3);
+        case TypeKind::FramedOrientation:
+          return Type::single(TypeKind::Quaternion);
+        case TypeKind::FramedPose:
+          return Type::single(TypeKind::Pose);
+        default:
+          return {};
       }
   }
   return {};

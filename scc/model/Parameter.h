@@ -11,9 +11,9 @@
 namespace scc::model {
 
 struct DefaultValue {
-  std::optional<std::string> profile;  // absent: the default for every profile
-  std::string value;                   // JSON text, as written
-  std::optional<std::string> docValue; // display text only
+  std::optional<std::string> profile;   // absent: the default for every profile
+  std::string value;                    // JSON text, as written
+  std::optional<std::string> docValue;  // display text only
   SourceLoc loc;
 };
 

@@ -13,12 +13,18 @@ SourceType parseSourceType(std::string_view text) {
 
 std::string_view sourceTypeName(SourceType type) {
   switch (type) {
-    case SourceType::Parent: return "Parent";
-    case SourceType::Output: return "Output";
-    case SourceType::Event: return "Event";
-    case SourceType::Value: return "Value";
-    case SourceType::DataField: return "DataField";
-    case SourceType::Unknown: break;
+    case SourceType::Parent:
+      return "Parent";
+    case SourceType::Output:
+      return "Output";
+    case SourceType::Event:
+      return "Event";
+    case SourceType::Value:
+      return "Value";
+    case SourceType::DataField:
+      return "DataField";
+    case SourceType::Unknown:
+      break;
   }
   return "?";
 }

@@ -15,7 +15,7 @@ SourceType parseSourceType(std::string_view text);
 std::string_view sourceTypeName(SourceType type);
 
 struct ParameterMapping {
-  std::string sourceTypeText;          // as written
+  std::string sourceTypeText;  // as written
   std::string from;
   std::string to;
   std::optional<std::string> convert;  // ext: a named conversion

@@ -4,7 +4,9 @@
 
 namespace scc::model {
 
-ProfileTree::ProfileTree() { profiles_.push_back(Profile{std::string(kRoot), nullptr, {}, {}, {}}); }
+ProfileTree::ProfileTree() {
+  profiles_.push_back(Profile{std::string(kRoot), nullptr, {}, {}, {}});
+}
 
 Profile* ProfileTree::findMutable(std::string_view name) {
   for (Profile& p : profiles_) {
@@ -45,7 +47,8 @@ void ProfileTree::addPackage(std::string_view profile, std::string package) {
 
 std::vector<std::string> ProfileTree::lineage(std::string_view name) const {
   std::vector<std::string> out;
-  for (const Profile* p = find(name); p != nullptr; p = p->parent) out.push_back(p->name);
+  for (const Profile* p = find(name); p != nullptr; p = p->parent)
+    out.push_back(p->name);
   return out;
 }
 
@@ -53,7 +56,8 @@ std::vector<std::string> ProfileTree::names() const {
   std::vector<std::string> out;
   std::function<void(const Profile&)> walk = [&](const Profile& p) {
     out.push_back(p.name);
-    for (const Profile* c : p.children) walk(*c);
+    for (const Profile* c : p.children)
+      walk(*c);
   };
   walk(root());
   return out;

@@ -20,7 +20,7 @@ struct Profile {
 };
 
 class ProfileTree {
-public:
+ public:
   static constexpr std::string_view kRoot = "Root";
 
   ProfileTree();
@@ -42,7 +42,7 @@ public:
   [[nodiscard]] std::vector<std::string> lineage(std::string_view name) const;
   [[nodiscard]] std::vector<std::string> names() const;  // Root first, then depth-first
 
-private:
+ private:
   Profile* findMutable(std::string_view name);
   std::deque<Profile> profiles_;  // stable addresses
 };

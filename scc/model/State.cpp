@@ -6,16 +6,20 @@ namespace scc::model {
 
 const std::vector<Parameter>& State::parameters(ParameterKind kind) const {
   switch (kind) {
-    case ParameterKind::Input: return inputs;
-    case ParameterKind::Output: return outputs;
-    case ParameterKind::Local: return locals;
+    case ParameterKind::Input:
+      return inputs;
+    case ParameterKind::Output:
+      return outputs;
+    case ParameterKind::Local:
+      return locals;
   }
   return inputs;
 }
 
 const Parameter* State::findParameter(ParameterKind kind, std::string_view parameterName) const {
   const auto& list = parameters(kind);
-  auto it = std::find_if(list.begin(), list.end(), [&](const Parameter& p) { return p.name == parameterName; });
+  auto it = std::find_if(list.begin(), list.end(),
+                         [&](const Parameter& p) { return p.name == parameterName; });
   return it == list.end() ? nullptr : &*it;
 }
 
@@ -26,7 +30,8 @@ const Substate* State::findSubstate(std::string_view substateName) const {
 }
 
 const Event* State::findEvent(std::string_view eventName) const {
-  auto it = std::find_if(events.begin(), events.end(), [&](const Event& e) { return e.name == eventName; });
+  auto it = std::find_if(events.begin(), events.end(),
+                         [&](const Event& e) { return e.name == eventName; });
   return it == events.end() ? nullptr : &*it;
 }
 
@@ -35,7 +40,8 @@ std::vector<std::string> State::raisableEvents() const {
   auto add = [&](const std::string& e) {
     if (!e.empty() && std::find(out.begin(), out.end(), e) == out.end()) out.push_back(e);
   };
-  for (const Event& e : events) add(e.name);
+  for (const Event& e : events)
+    add(e.name);
   for (const Substate& s : substates) {
     if (s.isEnd()) add(s.event);
   }

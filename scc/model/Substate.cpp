@@ -4,10 +4,14 @@ namespace scc::model {
 
 std::string_view substateElementName(SubstateKind kind) {
   switch (kind) {
-    case SubstateKind::Local: return "LocalState";
-    case SubstateKind::Remote: return "RemoteState";
-    case SubstateKind::DynamicRemote: return "DynamicRemoteState";
-    case SubstateKind::End: return "EndState";
+    case SubstateKind::Local:
+      return "LocalState";
+    case SubstateKind::Remote:
+      return "RemoteState";
+    case SubstateKind::DynamicRemote:
+      return "DynamicRemoteState";
+    case SubstateKind::End:
+      return "EndState";
   }
   return "LocalState";
 }

@@ -33,8 +33,10 @@ constexpr std::string_view kListIce = "::armarx::SingleTypeVariantListBase";
 constexpr std::string_view kMapIce = "::armarx::StringValueMapBase";
 
 std::string_view strip(std::string_view s) {
-  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
-  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+  while (!s.empty() && s.front() == ' ')
+    s.remove_prefix(1);
+  while (!s.empty() && s.back() == ' ')
+    s.remove_suffix(1);
   return s;
 }
 

@@ -12,11 +12,15 @@ std::string num(double d) {
   return buf;
 }
 
-std::string vec(const Vector3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
+std::string vec(const Vector3& v) {
+  return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")";
+}
 std::string quat(const Quaternion& q) {
   return "(qw " + num(q.qw) + ", qx " + num(q.qx) + ", qy " + num(q.qy) + ", qz " + num(q.qz) + ")";
 }
-std::string frame(const Frame& f) { return " frame " + f.frame + (f.agent.empty() ? "" : " agent " + f.agent); }
+std::string frame(const Frame& f) {
+  return " frame " + f.frame + (f.agent.empty() ? "" : " agent " + f.agent);
+}
 
 template <class... Ts>
 struct Overloaded : Ts... {
@@ -25,8 +29,12 @@ struct Overloaded : Ts... {
 
 }  // namespace
 
-bool operator==(const ValueList& a, const ValueList& b) { return a.element == b.element && a.items == b.items; }
-bool operator==(const ValueMap& a, const ValueMap& b) { return a.element == b.element && a.items == b.items; }
+bool operator==(const ValueList& a, const ValueList& b) {
+  return a.element == b.element && a.items == b.items;
+}
+bool operator==(const ValueMap& a, const ValueMap& b) {
+  return a.element == b.element && a.items == b.items;
+}
 
 Type Value::type() const {
   if (const auto* l = get<ValueList>()) return Type{TypeKind::List, l->element};
@@ -36,24 +44,42 @@ Type Value::type() const {
 
 Value Value::zero(const Type& type) {
   switch (type.kind) {
-    case TypeKind::Invalid: return {};
-    case TypeKind::Bool: return false;
-    case TypeKind::Int: return std::int32_t{0};
-    case TypeKind::Float: return 0.0F;
-    case TypeKind::Double: return 0.0;
-    case TypeKind::String: return std::string();
-    case TypeKind::Vector3: return Vector3{};
-    case TypeKind::Quaternion: return Quaternion{};
-    case TypeKind::Pose: return Pose{};
-    case TypeKind::FramedPosition: return FramedPosition{};
-    case TypeKind::FramedDirection: return FramedDirection{};
-    case TypeKind::FramedOrientation: return FramedOrientation{};
-    case TypeKind::FramedPose: return FramedPose{};
-    case TypeKind::Matrix: return Matrix{};
-    case TypeKind::ChannelRef: return ChannelRef{};
-    case TypeKind::DatafieldRef: return DatafieldRef{};
-    case TypeKind::List: return ValueList{type.element, {}};
-    case TypeKind::Map: return ValueMap{type.element, {}};
+    case TypeKind::Invalid:
+      return {};
+    case TypeKind::Bool:
+      return false;
+    case TypeKind::Int:
+      return std::int32_t{0};
+    case TypeKind::Float:
+      return 0.0F;
+    case TypeKind::Double:
+      return 0.0;
+    case TypeKind::String:
+      return std::string();
+    case TypeKind::Vector3:
+      return Vector3{};
+    case TypeKind::Quaternion:
+      return Quaternion{};
+    case TypeKind::Pose:
+      return Pose{};
+    case TypeKind::FramedPosition:
+      return FramedPosition{};
+    case TypeKind::FramedDirection:
+      return FramedDirection{};
+    case TypeKind::FramedOrientation:
+      return FramedOrientation{};
+    case TypeKind::FramedPose:
+      return FramedPose{};
+    case TypeKind::Matrix:
+      return Matrix{};
+    case TypeKind::ChannelRef:
+      return ChannelRef{};
+    case TypeKind::DatafieldRef:
+      return DatafieldRef{};
+    case TypeKind::List:
+      return ValueList{type.element, {}};
+    case TypeKind::Map:
+      return ValueMap{type.element, {}};
   }
   return {};
 }
@@ -72,7 +98,9 @@ std::string Value::toDisplayString() const {
           [](const Pose& p) -> std::string { return vec(p.position) + " " + quat(p.orientation); },
           [](const FramedPosition& p) -> std::string { return vec(p.position) + frame(p.frame); },
           [](const FramedDirection& p) -> std::string { return vec(p.direction) + frame(p.frame); },
-          [](const FramedOrientation& p) -> std::string { return quat(p.orientation) + frame(p.frame); },
+          [](const FramedOrientation& p) -> std::string {
+            return quat(p.orientation) + frame(p.frame);
+          },
           [](const FramedPose& p) -> std::string {
             return vec(p.pose.position) + " " + quat(p.pose.orientation) + frame(p.frame);
           },
@@ -80,10 +108,13 @@ std::string Value::toDisplayString() const {
             return "Matrix " + std::to_string(m.rows) + "x" + std::to_string(m.cols);
           },
           [](const ChannelRef& c) -> std::string { return c.observer + "." + c.channel; },
-          [](const DatafieldRef& d) -> std::string { return d.observer + "." + d.channel + "." + d.datafield; },
+          [](const DatafieldRef& d) -> std::string {
+            return d.observer + "." + d.channel + "." + d.datafield;
+          },
           [](const ValueList& l) -> std::string {
             std::string s = "[";
-            for (std::size_t i = 0; i < l.items.size(); ++i) s += (i ? ", " : "") + l.items[i].toDisplayString();
+            for (std::size_t i = 0; i < l.items.size(); ++i)
+              s += (i ? ", " : "") + l.items[i].toDisplayString();
             return s + "]";
           },
           [](const ValueMap& m) -> std::string {

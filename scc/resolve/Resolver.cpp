@@ -6,18 +6,24 @@
 
 namespace scc::resolve {
 
-ResolvedSubstate resolveSubstate(const Workspace& ws, const model::Group& owner, const model::Substate& sub) {
+ResolvedSubstate resolveSubstate(const Workspace& ws, const model::Group& owner,
+                                 const model::Substate& sub) {
   ResolvedSubstate r;
   switch (sub.kind) {
-    case model::SubstateKind::End: r.status = ResolveStatus::EndState; return r;
-    case model::SubstateKind::DynamicRemote: r.status = ResolveStatus::Dynamic; return r;
+    case model::SubstateKind::End:
+      r.status = ResolveStatus::EndState;
+      return r;
+    case model::SubstateKind::DynamicRemote:
+      r.status = ResolveStatus::Dynamic;
+      return r;
     case model::SubstateKind::Local:
       r.group = &owner;
       r.groupName = owner.name;
       r.target = ws.stateInGroup(owner, sub.refuuid);
       r.status = r.target.entry != nullptr ? ResolveStatus::Ok : ResolveStatus::LocalNotFound;
       return r;
-    case model::SubstateKind::Remote: break;
+    case model::SubstateKind::Remote:
+      break;
   }
   auto name = model::groupNameFromOfferer(sub.proxyName);
   if (!name) {
@@ -35,7 +41,8 @@ ResolvedSubstate resolveSubstate(const Workspace& ws, const model::Group& owner,
     r.status = ResolveStatus::StateNotFound;
     return r;
   }
-  r.status = r.target.entry->visibility() == model::Visibility::Public ? ResolveStatus::Ok : ResolveStatus::NotPublic;
+  r.status = r.target.entry->visibility() == model::Visibility::Public ? ResolveStatus::Ok
+                                                                       : ResolveStatus::NotPublic;
   return r;
 }
 
@@ -51,7 +58,8 @@ std::vector<std::string> referencedGroupNames(const model::Group& group) {
   return {names.begin(), names.end()};
 }
 
-std::vector<const model::Group*> dependencyClosure(const Workspace& ws, const std::vector<const model::Group*>& roots) {
+std::vector<const model::Group*> dependencyClosure(const Workspace& ws,
+                                                   const std::vector<const model::Group*>& roots) {
   std::vector<const model::Group*> out;
   std::set<const model::Group*> seen;
   std::deque<const model::Group*> queue(roots.begin(), roots.end());

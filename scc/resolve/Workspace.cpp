@@ -137,7 +137,6 @@ unsigned Workspace::loadThreads() const {
   return defaultThreads(8);
 }
 
-
 // The diagnostics one job reported: a range of its worker's engine.
 struct DiagRange {
   DiagnosticEngine* engine = nullptr;

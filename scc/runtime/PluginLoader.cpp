@@ -28,7 +28,8 @@ std::vector<fs::path> pluginSearchPath(const std::vector<fs::path>& extra) {
   return out;
 }
 
-std::optional<fs::path> findPlugin(const std::string& group, const std::vector<fs::path>& searchPath) {
+std::optional<fs::path> findPlugin(const std::string& group,
+                                   const std::vector<fs::path>& searchPath) {
   std::error_code ec;
   std::string name = pluginFileName(group);
   for (const fs::path& dir : searchPath) {

@@ -44,23 +44,24 @@ void DiagnosticEngine::overrideSeverity(Rule rule, Severity severity) {
 
 std::size_t DiagnosticEngine::errorCount() const {
   std::lock_guard lock(mutex_);
-  return static_cast<std::size_t>(std::count_if(diagnostics_.begin(), diagnostics_.end(), [](const Diagnostic& d) {
-    return d.severity == Severity::Error;
-  }));
+  return static_cast<std::size_t>(
+      std::count_if(diagnostics_.begin(), diagnostics_.end(),
+                    [](const Diagnostic& d) { return d.severity == Severity::Error; }));
 }
 
 std::size_t DiagnosticEngine::warningCount() const {
   std::lock_guard lock(mutex_);
-  return static_cast<std::size_t>(std::count_if(diagnostics_.begin(), diagnostics_.end(), [](const Diagnostic& d) {
-    return d.severity == Severity::Warning;
-  }));
+  return static_cast<std::size_t>(
+      std::count_if(diagnostics_.begin(), diagnostics_.end(),
+                    [](const Diagnostic& d) { return d.severity == Severity::Warning; }));
 }
 
 std::vector<const Diagnostic*> DiagnosticEngine::sorted() const {
   std::lock_guard lock(mutex_);
   std::vector<const Diagnostic*> out;
   out.reserve(diagnostics_.size());
-  for (const Diagnostic& d : diagnostics_) out.push_back(&d);
+  for (const Diagnostic& d : diagnostics_)
+    out.push_back(&d);
   std::stable_sort(out.begin(), out.end(), [this](const Diagnostic* a, const Diagnostic* b) {
     const std::string& pa = a->loc.valid() ? sources_.path(a->loc.file) : std::string();
     const std::string& pb = b->loc.valid() ? sources_.path(b->loc.file) : std::string();

@@ -13,7 +13,7 @@
 namespace scc {
 
 class DiagnosticEngine {
-public:
+ public:
   explicit DiagnosticEngine(const SourceManager& sources) : sources_(sources) {}
 
   // Reports with the rule's default severity (after overrides). The returned reference stays
@@ -40,7 +40,7 @@ public:
   [[nodiscard]] const std::deque<Diagnostic>& all() const { return diagnostics_; }
   [[nodiscard]] const SourceManager& sources() const { return sources_; }
 
-private:
+ private:
   [[nodiscard]] Severity effectiveSeverity(Rule rule) const;
 
   const SourceManager& sources_;

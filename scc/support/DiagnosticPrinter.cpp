@@ -12,9 +12,12 @@ constexpr std::size_t kCaretWindow = 120;  // longer lines are shown around the 
 
 const char* colorOf(Severity s) {
   switch (s) {
-    case Severity::Note: return "\x1b[1;36m";
-    case Severity::Warning: return "\x1b[1;35m";
-    case Severity::Error: return "\x1b[1;31m";
+    case Severity::Note:
+      return "\x1b[1;36m";
+    case Severity::Warning:
+      return "\x1b[1;35m";
+    case Severity::Error:
+      return "\x1b[1;31m";
   }
   return "";
 }
@@ -113,7 +116,8 @@ nlohmann::json locationJson(const SourceManager& sources, SourceLoc loc) {
   return j;
 }
 
-nlohmann::json sarifLocation(const SourceManager& sources, SourceLoc loc, const std::string* message) {
+nlohmann::json sarifLocation(const SourceManager& sources, SourceLoc loc,
+                             const std::string* message) {
   nlohmann::json physical;
   physical["artifactLocation"]["uri"] = sources.path(loc.file);
   if (loc.hasLine()) {

@@ -14,8 +14,8 @@ struct Error {
 
 template <typename T>
 class [[nodiscard]] Expected {
-public:
-  Expected(T value) : data_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+ public:
+  Expected(T value) : data_(std::move(value)) {}      // NOLINT(google-explicit-constructor)
   Expected(Error error) : data_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
 
   [[nodiscard]] bool ok() const { return data_.index() == 0; }
@@ -28,7 +28,7 @@ public:
   const T* operator->() const { return &value(); }
   [[nodiscard]] const Error& error() const { return std::get<1>(data_); }
 
-private:
+ private:
   std::variant<T, Error> data_;
 };
 

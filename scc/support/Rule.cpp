@@ -13,9 +13,13 @@ constexpr std::array kRules = {
 
 }  // namespace
 
-const RuleInfo& ruleInfo(Rule rule) { return kRules[static_cast<std::size_t>(rule)]; }
+const RuleInfo& ruleInfo(Rule rule) {
+  return kRules[static_cast<std::size_t>(rule)];
+}
 
-std::span<const RuleInfo> allRules() { return kRules; }
+std::span<const RuleInfo> allRules() {
+  return kRules;
+}
 
 std::optional<Rule> findRule(std::string_view idOrName) {
   for (const RuleInfo& info : kRules) {
@@ -26,9 +30,12 @@ std::optional<Rule> findRule(std::string_view idOrName) {
 
 std::string_view severityName(Severity s) {
   switch (s) {
-    case Severity::Note: return "note";
-    case Severity::Warning: return "warning";
-    case Severity::Error: return "error";
+    case Severity::Note:
+      return "note";
+    case Severity::Warning:
+      return "warning";
+    case Severity::Error:
+      return "error";
   }
   return "error";
 }

@@ -8,7 +8,7 @@
 namespace scc {
 namespace {
 
-constexpr std::size_t kFirstBlock = std::size_t{1} << 20;    // 1 MiB, then doubling up to
+constexpr std::size_t kFirstBlock = std::size_t{1} << 20;     // 1 MiB, then doubling up to
 constexpr std::size_t kLargestBlock = std::size_t{32} << 20;  // 32 MiB
 constexpr std::size_t kHugePagesFrom = std::size_t{4} << 20;  // ask for huge pages from 4 MiB
 
@@ -91,7 +91,8 @@ char* SourceManager::allocateText(std::size_t size) {
     b.used += size;
     return out;
   }
-  std::size_t next = blocks_.empty() ? kFirstBlock : std::min(blocks_.back().size * 2, kLargestBlock);
+  std::size_t next =
+      blocks_.empty() ? kFirstBlock : std::min(blocks_.back().size * 2, kLargestBlock);
   if (size > next / 2) {
     // A text this large gets a block of its own, put before the block being filled.
     auto b = newBlock<Block>(size);
@@ -117,7 +118,9 @@ FileId SourceManager::addFile(std::string path, std::string contents) {
   return static_cast<FileId>(files_.size() - 1);
 }
 
-FileId SourceManager::addPath(std::string path) { return addFile(std::move(path), {}); }
+FileId SourceManager::addPath(std::string path) {
+  return addFile(std::move(path), {});
+}
 
 const SourceManager::File* SourceManager::find(FileId id) const {
   std::lock_guard lock(mutex_);
@@ -153,7 +156,8 @@ std::string_view SourceManager::lineText(FileId id, std::uint32_t line) const {
   std::size_t begin = starts[line - 1];
   std::size_t end = line < starts.size() ? starts[line] : f->contents.size();
   std::string_view text(f->contents.data() + begin, end - begin);
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.remove_suffix(1);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
+    text.remove_suffix(1);
   return text;
 }
 
@@ -190,10 +194,14 @@ SourceLoc SourceManager::attributeLoc(SourceLoc element, std::string_view name) 
     if (isNameChar(text[i - 1]) || text.compare(i, name.size(), name) != 0) continue;
     std::size_t j = i + name.size();
     if (j < text.size() && isNameChar(text[j])) continue;
-    while (j < text.size() && (text[j] == ' ' || text[j] == '\t' || text[j] == '\n' || text[j] == '\r')) ++j;
+    while (j < text.size() &&
+           (text[j] == ' ' || text[j] == '\t' || text[j] == '\n' || text[j] == '\r'))
+      ++j;
     if (j >= text.size() || text[j] != '=') continue;
     ++j;
-    while (j < text.size() && (text[j] == ' ' || text[j] == '\t' || text[j] == '\n' || text[j] == '\r')) ++j;
+    while (j < text.size() &&
+           (text[j] == ' ' || text[j] == '\t' || text[j] == '\n' || text[j] == '\r'))
+      ++j;
     return locationOf(element.file, j < text.size() ? j + 1 : i);
   }
   return element;

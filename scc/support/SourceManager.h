@@ -15,7 +15,7 @@
 namespace scc {
 
 class SourceManager {
-public:
+ public:
   SourceManager() = default;
   SourceManager(const SourceManager&) = delete;
   SourceManager& operator=(const SourceManager&) = delete;
@@ -40,7 +40,7 @@ public:
   // Location of the first character of the element's text content (after its start tag).
   [[nodiscard]] SourceLoc contentLoc(SourceLoc element) const;
 
-private:
+ private:
   struct File {
     File(std::string p, std::string_view c) : path(std::move(p)), contents(c) {}
     std::string path;

@@ -215,10 +215,10 @@ pid_t spawnCountJoints(wire::LocalLocator& locator, const std::string& component
   const std::string group =
       (test::iceData() / "source/IceTests/statecharts/IceComponentGroup/IceComponentGroup.scgxml")
           .string();
-  return spawnSccRun({"--no-default-package-path", "--plugin", SCC_ICE_TEST_PLUGIN, "--locator",
-                      locator.proxy(), "--component-timeout-ms", componentTimeoutMs, group,
-                      "CountJoints"},
-                     log);
+  return spawnSccRun(
+      {"--no-default-package-path", "--plugin", SCC_ICE_TEST_PLUGIN, "--locator", locator.proxy(),
+       "--component-timeout-ms", componentTimeoutMs, group, "CountJoints"},
+      log);
 }
 
 // Ctrl-C while scc run waits for the components ends it at once, naming what it waited for

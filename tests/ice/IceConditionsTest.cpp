@@ -96,9 +96,7 @@ TEST_F(IceConditions, AConditionFiresIntoTheInstallingProcessAndGoesWhenRemoved)
 
 TEST_F(IceConditions, ARefusedConditionSaysWhyInTheInstallingProcess) {
   std::string error;
-  EXPECT_EQ(service->install(
-                spec("NoSuchObserver.forces.x larger(1)"), owner, [] {}, error),
-            0U);
+  EXPECT_EQ(service->install(spec("NoSuchObserver.forces.x larger(1)"), owner, [] {}, error), 0U);
   EXPECT_NE(error.find("NoSuchObserver"), std::string::npos) << error;
   error.clear();
   EXPECT_EQ(service->install(
@@ -132,9 +130,7 @@ TEST(IceConditionsLookup, WithoutAHandlerInstallingFailsSayingWhy) {
   // No locator: the well-known object cannot be found.
   wire::RemoteConditionService service(client, adapter);
   std::string error;
-  EXPECT_EQ(service.install(
-                spec("ForceTorqueObserver.forces.x larger(1)"), {}, [] {}, error),
-            0U);
+  EXPECT_EQ(service.install(spec("ForceTorqueObserver.forces.x larger(1)"), {}, [] {}, error), 0U);
   EXPECT_NE(error.find("no process serves conditions"), std::string::npos) << error;
   client->destroy();
 }

@@ -32,7 +32,7 @@ class CountingIdle : public runtime::UserState {
 };
 
 class Concurrency : public ::testing::Test {
-protected:
+ protected:
   Concurrency() {
     gVisits = &visits;
     h.registry.add<CountingIdle>("RaceGroup", "Idle");
@@ -43,7 +43,8 @@ protected:
     return static_cast<std::size_t>(std::count_if(visits.entered.begin(), visits.entered.end(),
                                                   [&](const auto& e) { return e.first == path; }));
   }
-  static runtime::Event eventFor(runtime::Statechart& chart, runtime::Instance& source, const char* name) {
+  static runtime::Event eventFor(runtime::Statechart& chart, runtime::Instance& source,
+                                 const char* name) {
     runtime::Event e;
     e.id = *chart.program().findEvent(name);
     e.source = &source;
@@ -64,13 +65,16 @@ TEST_F(Concurrency, ManyThreadsOneVisitOneTransition) {
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t) {
     threads.emplace_back([&] {
-      while (!go.load()) std::this_thread::yield();
-      for (int k = 0; k < kEventsPerThread; ++k) chart.post(eventFor(chart, a, "Go"));
+      while (!go.load())
+        std::this_thread::yield();
+      for (int k = 0; k < kEventsPerThread; ++k)
+        chart.post(eventFor(chart, a, "Go"));
     });
   }
   runtime::Event first = eventFor(chart, a, "Go");  // every thread targets this visit of A
   go = true;
-  for (auto& t : threads) t.join();
+  for (auto& t : threads)
+    t.join();
   EXPECT_EQ(entries("RaceTop/B"), 1U) << "A -> B must be taken exactly once";
   EXPECT_EQ(chart.eventsProcessed(), 1U);
   EXPECT_EQ(chart.eventsDropped(), static_cast<std::uint64_t>(kThreads * kEventsPerThread - 1));
@@ -91,7 +95,8 @@ TEST_F(Concurrency, SelfLoopTakesOneTransitionPerVisit) {
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t) {
     threads.emplace_back([&] {
-      while (!go.load()) std::this_thread::yield();
+      while (!go.load())
+        std::this_thread::yield();
       for (int k = 0; k < kEventsPerThread; ++k) {
         // Each thread aims at B's visit as it sees it now: B --Go--> B starts a new visit.
         runtime::Instance& b = chart.root().child(1);
@@ -101,10 +106,13 @@ TEST_F(Concurrency, SelfLoopTakesOneTransitionPerVisit) {
     });
   }
   go = true;
-  for (auto& t : threads) t.join();
+  for (auto& t : threads)
+    t.join();
   std::uint64_t processed = chart.eventsProcessed() - 1;  // minus A -> B
-  EXPECT_EQ(processed + chart.eventsDropped(), sent.load()) << "every event is processed or dropped";
-  EXPECT_EQ(entries("RaceTop/B"), processed + 1) << "one visit of B per processed event, plus the first";
+  EXPECT_EQ(processed + chart.eventsDropped(), sent.load())
+      << "every event is processed or dropped";
+  EXPECT_EQ(entries("RaceTop/B"), processed + 1)
+      << "one visit of B per processed event, plus the first";
   EXPECT_GT(processed, 0U);
   chart.post(eventFor(chart, chart.root().child(1), "Stop"));
   EXPECT_TRUE(chart.wait(std::chrono::seconds(10)).ok());
@@ -121,18 +129,19 @@ TEST_F(Concurrency, EventForALeftStateIsDroppedAndTraced) {
   chart.start({});
   runtime::Instance& a = *chart.root().activeChildInstance();
   runtime::Event stale = eventFor(chart, a, "Stop");  // for this visit of A
-  chart.post(eventFor(chart, a, "Go"));              // A is left
-  chart.post(std::move(stale));                      // too late: dropped
+  chart.post(eventFor(chart, a, "Go"));               // A is left
+  chart.post(std::move(stale));                       // too late: dropped
   EXPECT_EQ(chart.eventsDropped(), 1U);
-  EXPECT_EQ(chart.root().activeChildInstance()->path, "RaceTop/B") << "the stale Stop did not end the run";
+  EXPECT_EQ(chart.root().activeChildInstance()->path, "RaceTop/B")
+      << "the stale Stop did not end the run";
   EXPECT_FALSE(chart.finished());
   chart.stop();
   std::ifstream in(path);
   std::string line;
   int dropped = 0;
   while (std::getline(in, line)) {
-    if (line.find("\"event.dropped\"") != std::string::npos && line.find("\"Stop\"") != std::string::npos &&
-        line.find("RaceTop/A") != std::string::npos) {
+    if (line.find("\"event.dropped\"") != std::string::npos &&
+        line.find("\"Stop\"") != std::string::npos && line.find("RaceTop/A") != std::string::npos) {
       ++dropped;
     }
   }

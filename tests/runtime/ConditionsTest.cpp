@@ -10,8 +10,8 @@
 namespace scc {
 namespace {
 
-using runtime::LocalConditionHandler;
 using runtime::ConditionSpec;
+using runtime::LocalConditionHandler;
 using runtime::ObserverBase;
 using runtime::Value;
 
@@ -22,7 +22,8 @@ ConditionSpec spec(const std::string& expression) {
 }
 
 void waitFor(const std::atomic<int>& value, int expected) {
-  for (int i = 0; i < 2000 && value.load() < expected; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  for (int i = 0; i < 2000 && value.load() < expected; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 struct TwoObservers {
@@ -43,9 +44,10 @@ TEST(Conditions, OrOverTwoObserversFiresOnceWhenEitherBecomesTrue) {
   TwoObservers o;
   std::atomic<int> fired{0};
   std::string error;
-  auto id = o.handler.install(spec("ForceTorqueObserver.forces.\"TCP R\" larger(5) || "
-                                   "ObjectMemoryObserver.hand.distance smaller(10)"),
-                              runtime::ConditionOwner{}, [&] { ++fired; }, error);
+  auto id = o.handler.install(
+      spec("ForceTorqueObserver.forces.\"TCP R\" larger(5) || "
+           "ObjectMemoryObserver.hand.distance smaller(10)"),
+      runtime::ConditionOwner{}, [&] { ++fired; }, error);
   ASSERT_NE(id, 0U) << error;
   o.a->set(o.force, Value(6.0));
   o.a->publish();
@@ -75,8 +77,9 @@ TEST(Conditions, OnlyTruthChangesTravel) {
   std::string error;
   std::vector<std::uint64_t> ids;
   for (int k = 0; k < 1000; ++k) {
-    ids.push_back(o.handler.install(spec("ForceTorqueObserver.forces.\"TCP R\" larger(" + std::to_string(k + 10) + ")"),
-                                    runtime::ConditionOwner{}, [] {}, error));
+    ids.push_back(o.handler.install(
+        spec("ForceTorqueObserver.forces.\"TCP R\" larger(" + std::to_string(k + 10) + ")"),
+        runtime::ConditionOwner{}, [] {}, error));
     ASSERT_NE(ids.back(), 0U) << error;
   }
   for (int step = 0; step < 100; ++step) {
@@ -87,15 +90,22 @@ TEST(Conditions, OnlyTruthChangesTravel) {
   o.a->set(o.force, Value(15.5));  // literals 10..15 become true: six messages
   EXPECT_EQ(o.a->publish(), 6U);
   EXPECT_EQ(o.handler.messages(), 6U);
-  for (auto id : ids) o.handler.remove(id);
+  for (auto id : ids)
+    o.handler.remove(id);
 }
 
 TEST(Conditions, UnknownObserverOrDatafieldIsAClearError) {
   TwoObservers o;
   std::string error;
-  EXPECT_EQ(o.handler.install(spec("ForceTorqueObserverr.forces.x larger(1)"), runtime::ConditionOwner{}, [] {}, error), 0U);
+  EXPECT_EQ(
+      o.handler.install(
+          spec("ForceTorqueObserverr.forces.x larger(1)"), runtime::ConditionOwner{}, [] {}, error),
+      0U);
   EXPECT_NE(error.find("did you mean 'ForceTorqueObserver'"), std::string::npos) << error;
-  EXPECT_EQ(o.handler.install(spec("ForceTorqueObserver.forces.\"TCP L\" larger(1)"), runtime::ConditionOwner{}, [] {}, error), 0U);
+  EXPECT_EQ(o.handler.install(
+                spec("ForceTorqueObserver.forces.\"TCP L\" larger(1)"), runtime::ConditionOwner{},
+                [] {}, error),
+            0U);
   EXPECT_NE(error.find("has no datafield 'forces.TCP L'"), std::string::npos) << error;
   EXPECT_EQ(o.handler.active(), 0U);
 }

@@ -10,7 +10,7 @@ namespace scc {
 namespace {
 
 class Examples : public ::testing::Test {
-protected:
+ protected:
   Examples() {
     std::string error;
     auto utility = runtime::findPlugin("SccUtility", runtime::pluginSearchPath({}));
@@ -18,11 +18,13 @@ protected:
       ADD_FAILURE() << "SccUtility plugin not found: " << error;
     }
   }
-  test::RuntimeHarness h{{test::example("CounterLoop"), test::example("TableHeight"), test::example("BreakHierarchy")}};
+  test::RuntimeHarness h{{test::example("CounterLoop"), test::example("TableHeight"),
+                          test::example("BreakHierarchy")}};
 };
 
 TEST_F(Examples, CounterLoopCountsWithoutCxx) {
-  runtime::RunResult r = h.run("CounterLoopGroup", "CountTo", {{"max", runtime::Value(std::int32_t{25})}});
+  runtime::RunResult r =
+      h.run("CounterLoopGroup", "CountTo", {{"max", runtime::Value(std::int32_t{25})}});
   ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_EQ(r.endState, "Done");
   ASSERT_NE(test::output(r, "count"), nullptr);
@@ -30,8 +32,10 @@ TEST_F(Examples, CounterLoopCountsWithoutCxx) {
 }
 
 TEST_F(Examples, ProfilesChooseDifferentDefaults) {
-  runtime::RunResult sim = h.run("TableHeightGroup", "ApproachTable", {}, std::chrono::seconds(10), "TableHeightSimulation");
-  runtime::RunResult real = h.run("TableHeightGroup", "ApproachTable", {}, std::chrono::seconds(10), "TableHeightReal");
+  runtime::RunResult sim = h.run("TableHeightGroup", "ApproachTable", {}, std::chrono::seconds(10),
+                                 "TableHeightSimulation");
+  runtime::RunResult real =
+      h.run("TableHeightGroup", "ApproachTable", {}, std::chrono::seconds(10), "TableHeightReal");
   ASSERT_TRUE(sim.ok()) << sim.reason;
   ASSERT_TRUE(real.ok()) << real.reason;
   EXPECT_EQ(*test::output(sim, "PlaceHeight")->get<float>(), 900.0F);

@@ -17,7 +17,8 @@ class SlowWorker : public runtime::UserState {
     // The timeout starts here, not on entering: a pool thread that starts late (TSan, load)
     // skips the run() of a visit that is already over, and then nothing would finish late.
     setTimeoutEvent(20, "TooSlow");
-    while (!isRunningTaskStopped()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    while (!isRunningTaskStopped())
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     setOutput("result", 99);
     sendEvent("Finished");
   }
@@ -55,8 +56,10 @@ class Visitor : public runtime::UserState {
 };
 
 class Producer : public runtime::UserState {
-public:
-  void onEnter() override { sendEvent("Produced", {{"carried", Value(std::string("not a number"))}}); }
+ public:
+  void onEnter() override {
+    sendEvent("Produced", {{"carried", Value(std::string("not a number"))}});
+  }
 };
 
 class NeedsInput : public runtime::UserState {
@@ -64,7 +67,7 @@ class NeedsInput : public runtime::UserState {
 };
 
 class Lifecycle : public ::testing::Test {
-protected:
+ protected:
   Lifecycle() {
     h.registry.add<SlowWorker>("LifecycleGroup", "SlowWorker");
     h.registry.add<Thrower>("LifecycleGroup", "Thrower");

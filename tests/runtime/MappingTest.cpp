@@ -9,7 +9,7 @@ namespace {
 using runtime::Value;
 
 class Producer : public runtime::UserState {
-public:
+ public:
   void onEnter() override {
     setOutput("out", getInput<int>("in") + getInput<int>("offset"));
     sendEvent("Produced", {{"carried", Value(std::int32_t{42})}});
@@ -17,16 +17,17 @@ public:
 };
 
 class Consumer : public runtime::UserState {
-public:
+ public:
   void onEnter() override {
-    for (const char* n : {"a", "b", "c", "d", "e"}) setOutput(std::string("r") + n, getInput(n));
+    for (const char* n : {"a", "b", "c", "d", "e"})
+      setOutput(std::string("r") + n, getInput(n));
     if (isInputParameterSet("fromDatafield")) setOutput("rDatafield", getInput("fromDatafield"));
     sendEvent("Done");
   }
 };
 
 class FixedDatafield : public runtime::DatafieldSource {
-public:
+ public:
   std::optional<Value> read(std::string_view name) const override {
     if (name == "Robot.joints.Elbow") return Value(1.5F);
     return std::nullopt;
@@ -34,7 +35,7 @@ public:
 };
 
 class Mapping : public ::testing::Test {
-protected:
+ protected:
   Mapping() {
     h.registry.add<Producer>("MappingGroup", "Producer");
     h.registry.add<Consumer>("MappingGroup", "Consumer");
@@ -60,11 +61,12 @@ TEST_F(Mapping, EverySourceTypeReachesItsTarget) {
   runtime::RunResult r = chart.wait(std::chrono::seconds(10));
   ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_EQ(r.endState, "Success");
-  EXPECT_EQ(intOutput(r, "fromOutput"), 12);       // Output: 7 (default of inValue) + 5 (Value)
-  EXPECT_EQ(intOutput(r, "fromEvent"), 42);        // Event: the parameter the event carried
-  EXPECT_EQ(intOutput(r, "fromParentInput"), 7);   // Parent input
-  EXPECT_EQ(intOutput(r, "fromValue"), 3);         // Value
-  EXPECT_EQ(intOutput(r, "fromLocal"), 12);        // Parent local, set by ToParentsLocal of the same transition
+  EXPECT_EQ(intOutput(r, "fromOutput"), 12);      // Output: 7 (default of inValue) + 5 (Value)
+  EXPECT_EQ(intOutput(r, "fromEvent"), 42);       // Event: the parameter the event carried
+  EXPECT_EQ(intOutput(r, "fromParentInput"), 7);  // Parent input
+  EXPECT_EQ(intOutput(r, "fromValue"), 3);        // Value
+  EXPECT_EQ(intOutput(r, "fromLocal"),
+            12);  // Parent local, set by ToParentsLocal of the same transition
   EXPECT_EQ(intOutput(r, "localAtExit"), 12);      // Parent source in a ToParentsOutput list
   const Value* df = test::output(r, "datafield");  // DataField, read when the transition fired
   ASSERT_NE(df, nullptr);
@@ -86,7 +88,8 @@ TEST_F(Mapping, InputsGivenToTheTopStateReplaceDefaults) {
 TEST_F(Mapping, AMissingDatafieldFailsTheTransitionTarget) {
   runtime::RunResult r = h.run("MappingGroup", "MappingTop");
   EXPECT_EQ(r.outcome, runtime::RunResult::Outcome::Failed);
-  EXPECT_NE(r.reason.find("datafield 'Robot.joints.Elbow' is not available"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("datafield 'Robot.joints.Elbow' is not available"), std::string::npos)
+      << r.reason;
 }
 
 }  // namespace

@@ -51,7 +51,8 @@ class Leaf : public runtime::UserState {
   void onEnter() override { gLog->add("Leaf.onEnter"); }
   void run() override {
     gLog->add("Leaf.run.started");
-    while (!isRunningTaskStopped()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    while (!isRunningTaskStopped())
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     gLog->add("Leaf.run.stopped");
   }
   void onBreak() override { gLog->add("Leaf.onBreak"); }
@@ -63,7 +64,7 @@ class ExitOnlyLeaf : public runtime::UserState {
 };
 
 class Phases : public ::testing::Test {
-protected:
+ protected:
   Phases() {
     gLog = &log;
     h.registry.add<Outer>("PhaseGroup", "PhaseOuter");
@@ -94,9 +95,11 @@ TEST_F(Phases, EnterTopDownThenRunAndBreakLeafFirst) {
   for (const std::string& e : log.phases()) {
     if (e.find(".run") == std::string::npos) coordination.push_back(e);
   }
-  EXPECT_EQ(coordination, (std::vector<std::string>{"Outer.onEnter", "Inner.onEnter", "Leaf.onEnter", "Leaf.onBreak",
-                                                     "Inner.onExit", "Outer.onExit"}));
-  EXPECT_GT(log.indexOf("Outer.run"), log.indexOf("Leaf.onEnter")) << "run starts after the substates are entered";
+  EXPECT_EQ(coordination,
+            (std::vector<std::string>{"Outer.onEnter", "Inner.onEnter", "Leaf.onEnter",
+                                      "Leaf.onBreak", "Inner.onExit", "Outer.onExit"}));
+  EXPECT_GT(log.indexOf("Outer.run"), log.indexOf("Leaf.onEnter"))
+      << "run starts after the substates are entered";
   EXPECT_GE(log.indexOf("Leaf.run.stopped"), 0) << "run() saw isRunningTaskStopped()";
 }
 
@@ -106,8 +109,8 @@ TEST_F(Phases, BreakFallsBackToOnExit) {
   ASSERT_TRUE(r.ok()) << r.reason;
   std::vector<std::string> p = log.phases();
   p.erase(std::remove(p.begin(), p.end(), "Outer.run"), p.end());
-  EXPECT_EQ(p, (std::vector<std::string>{"Outer.onEnter", "Inner.onEnter", "ExitOnlyLeaf.onExit", "Inner.onExit",
-                                          "Outer.onExit"}));
+  EXPECT_EQ(p, (std::vector<std::string>{"Outer.onEnter", "Inner.onEnter", "ExitOnlyLeaf.onExit",
+                                         "Inner.onExit", "Outer.onExit"}));
 }
 
 TEST_F(Phases, StatesWithoutRunNeverLeaveTheCallingThread) {
@@ -126,7 +129,8 @@ TEST_F(Phases, StatesWithoutRunNeverLeaveTheCallingThread) {
   {
     std::lock_guard lock(log.mutex);
     ASSERT_FALSE(log.threads.empty());
-    EXPECT_EQ(log.threads.front(), std::this_thread::get_id()) << "Inner.onEnter ran on the starting thread";
+    EXPECT_EQ(log.threads.front(), std::this_thread::get_id())
+        << "Inner.onEnter ran on the starting thread";
   }
   runtime::RunResult r = chart.wait(std::chrono::seconds(10));
   ASSERT_TRUE(r.ok()) << r.reason;

@@ -16,14 +16,16 @@ using runtime::Value;
 
 // Stands in for another process: answers from its own thread after a few milliseconds.
 class FakeOfferer : public RemoteStates {
-public:
+ public:
   enum class Mode { Answer, Die, Hang };
   explicit FakeOfferer(Mode mode) : mode_(mode) {}
   ~FakeOfferer() override {
-    for (auto& t : threads_) t.join();
+    for (auto& t : threads_)
+      t.join();
   }
   bool isRemote(const std::string& group) const override { return group == "RemoteCalleeGroup"; }
-  std::uint64_t enter(const std::string& group, const std::string& state, const Parameters& inputs, Done done) override {
+  std::uint64_t enter(const std::string& group, const std::string& state, const Parameters& inputs,
+                      Done done) override {
     entered = group + "/" + state;
     int n = 0;
     for (const auto& [name, v] : inputs) {
@@ -42,7 +44,7 @@ public:
   std::string entered;
   std::atomic<std::uint64_t> broken{0};
 
-private:
+ private:
   Mode mode_;
   std::vector<std::thread> threads_;
 };

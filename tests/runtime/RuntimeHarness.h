@@ -31,10 +31,12 @@ inline std::filesystem::path example(const std::string& package) {
 // memory is freed, but not when a stack frame is reused, and std::mutex does not tell it; two
 // charts at the same stack address would look like one chart with inverted lock orders.
 class RuntimeHarness {
-public:
+ public:
   explicit RuntimeHarness(const std::vector<std::filesystem::path>& roots) {
-    for (const auto& r : roots) ws.addSearchRoot(r);
-    for (const auto& r : defaultPackagePath()) ws.addSearchRoot(r);
+    for (const auto& r : roots)
+      ws.addSearchRoot(r);
+    for (const auto& r : defaultPackagePath())
+      ws.addSearchRoot(r);
     ws.load();
   }
 
@@ -67,7 +69,7 @@ public:
                          std::chrono::milliseconds timeout = std::chrono::seconds(20),
                          const std::string& profile = "Root") {
     auto chartOwner = std::make_unique<runtime::Statechart>(program(groupName, state, profile));
-  runtime::Statechart& chart = *chartOwner;
+    runtime::Statechart& chart = *chartOwner;
     chart.start(inputs);
     return chart.wait(timeout);
   }

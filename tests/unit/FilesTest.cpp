@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 class WriteFileTest : public ::testing::Test {
-protected:
+ protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("scc-files-test-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
@@ -27,7 +27,9 @@ protected:
     s << in.rdbuf();
     return s.str();
   }
-  static void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+  static void write(const fs::path& p, const std::string& text) {
+    std::ofstream(p, std::ios::binary) << text;
+  }
 
   fs::path dir_;
 };
@@ -45,7 +47,8 @@ TEST_F(WriteFileTest, ASymlinkStaysASymlinkAndItsTargetIsRewritten) {
 
 TEST_F(WriteFileTest, PermissionsAreKept) {
   write(dir_ / "state.xml", "old");
-  fs::permissions(dir_ / "state.xml", fs::perms::owner_read | fs::perms::owner_write | fs::perms::owner_exec);
+  fs::permissions(dir_ / "state.xml",
+                  fs::perms::owner_read | fs::perms::owner_write | fs::perms::owner_exec);
   std::string error;
   ASSERT_TRUE(writeFileIfChanged(dir_ / "state.xml", "new", error)) << error;
   EXPECT_EQ(fs::status(dir_ / "state.xml").permissions() & fs::perms::all,
@@ -63,7 +66,8 @@ TEST_F(WriteFileTest, AnUnchangedFileIsNotTouchedAndNoTemporaryIsLeft) {
   EXPECT_EQ(fs::last_write_time(dir_ / "same.xml"), before);
   ASSERT_TRUE(writeFileIfChanged(dir_ / "other.xml", "x", error)) << error;
   int files = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++files;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_))
+    ++files;
   EXPECT_EQ(files, 2) << "a temporary file was left behind";
 }
 

@@ -34,17 +34,23 @@ TEST_P(SampleRoundTrip, WritesIdenticalBytes) {
 std::string testName(const ::testing::TestParamInfo<std::filesystem::path>& info) {
   std::string rel = info.param.lexically_relative(SCC_SAMPLES_DIR).string();
   std::string name;
-  for (char c : rel) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  for (char c : rel)
+    name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(ArmarXSamples, SampleRoundTrip, ::testing::ValuesIn(test::sampleStatechartFiles()), testName);
+INSTANTIATE_TEST_SUITE_P(ArmarXSamples, SampleRoundTrip,
+                         ::testing::ValuesIn(test::sampleStatechartFiles()), testName);
 
 TEST(SampleRoundTrip, CoversEverySample) {
   // 5 groups and 14 state files are in the samples (MANIFEST.txt); none may be skipped.
   auto files = test::sampleStatechartFiles();
-  EXPECT_EQ(std::count_if(files.begin(), files.end(), [](auto& p) { return p.extension() == ".scgxml"; }), 5);
-  EXPECT_EQ(std::count_if(files.begin(), files.end(), [](auto& p) { return p.extension() == ".xml"; }), 14);
+  EXPECT_EQ(
+      std::count_if(files.begin(), files.end(), [](auto& p) { return p.extension() == ".scgxml"; }),
+      5);
+  EXPECT_EQ(
+      std::count_if(files.begin(), files.end(), [](auto& p) { return p.extension() == ".xml"; }),
+      14);
 }
 
 }  // namespace

@@ -14,7 +14,9 @@ struct Harness {
   SourceManager sources;
   DiagnosticEngine diags{sources};
 
-  FileId add(const std::string& path, std::string text) { return sources.addFile(path, std::move(text)); }
+  FileId add(const std::string& path, std::string text) {
+    return sources.addFile(path, std::move(text));
+  }
 
   // "3:5 SCC0002 message" for every diagnostic, in order.
   std::vector<std::string> list() const {
@@ -27,7 +29,8 @@ struct Harness {
   }
   std::vector<std::string> ids() const {
     std::vector<std::string> out;
-    for (const Diagnostic* d : diags.sorted()) out.emplace_back(ruleInfo(d->rule).id);
+    for (const Diagnostic* d : diags.sorted())
+      out.emplace_back(ruleInfo(d->rule).id);
     return out;
   }
 };
@@ -38,7 +41,8 @@ inline std::vector<std::filesystem::path> sampleStatechartFiles() {
   std::vector<std::filesystem::path> out;
   for (const auto& e : std::filesystem::recursive_directory_iterator(SCC_SAMPLES_DIR)) {
     auto p = e.path();
-    if (p.extension() == ".scgxml" || (p.extension() == ".xml" && p.string().find("/statecharts/") != std::string::npos)) {
+    if (p.extension() == ".scgxml" ||
+        (p.extension() == ".xml" && p.string().find("/statecharts/") != std::string::npos)) {
       out.push_back(p);
     }
   }

@@ -18,12 +18,13 @@ using model::Type;
 using model::TypeKind;
 
 std::string single(std::string_view typeName, std::string_view value) {
-  return R"({"type":"::armarx::SingleVariantBase","variant":{"typeName":")" + std::string(typeName) +
-         R"(","value":)" + std::string(value) + "}}";
+  return R"({"type":"::armarx::SingleVariantBase","variant":{"typeName":")" +
+         std::string(typeName) + R"(","value":)" + std::string(value) + "}}";
 }
 
 std::string list(std::string_view items) {
-  return R"({"array":[)" + std::string(items) + R"(],"type":"::armarx::SingleTypeVariantListBase"})";
+  return R"({"array":[)" + std::string(items) +
+         R"(],"type":"::armarx::SingleTypeVariantListBase"})";
 }
 
 std::string map(std::string_view items) {
@@ -36,12 +37,28 @@ bool decodes(std::string_view json, const Type& type) {
 
 // The type names every test runs each text against.
 const std::vector<std::string>& typeNames() {
-  static const std::vector<std::string> names = {
-      "bool",           "int",          "float",          "double",        "string",
-      "Vector3",        "Quaternion",   "Pose",           "FramedPosition", "FramedDirection",
-      "FramedOrientation", "FramedPose", "Matrix",        "ChannelRef",    "DatafieldRef",
-      "List(float)",    "List(int)",    "List(string)",   "List(Vector3)", "Map(float)",
-      "Map(string)",    "Map(FramedPose)"};
+  static const std::vector<std::string> names = {"bool",
+                                                 "int",
+                                                 "float",
+                                                 "double",
+                                                 "string",
+                                                 "Vector3",
+                                                 "Quaternion",
+                                                 "Pose",
+                                                 "FramedPosition",
+                                                 "FramedDirection",
+                                                 "FramedOrientation",
+                                                 "FramedPose",
+                                                 "Matrix",
+                                                 "ChannelRef",
+                                                 "DatafieldRef",
+                                                 "List(float)",
+                                                 "List(int)",
+                                                 "List(string)",
+                                                 "List(Vector3)",
+                                                 "Map(float)",
+                                                 "Map(string)",
+                                                 "Map(FramedPose)"};
   return names;
 }
 
@@ -52,8 +69,9 @@ void expectNeverAcceptsWhatTheDecoderRefuses(std::string_view json) {
     ASSERT_TRUE(type.valid()) << name;
     if (json::knownValidArmarXValue(json, type)) {
       auto v = json::parseArmarXValue(json, type);
-      EXPECT_TRUE(v.ok()) << "fast path accepted what the decoder refuses (" << (v.ok() ? "" : v.error().message)
-                          << ")\n  as " << name << ": " << json;
+      EXPECT_TRUE(v.ok()) << "fast path accepted what the decoder refuses ("
+                          << (v.ok() ? "" : v.error().message) << ")\n  as " << name << ": "
+                          << json;
     }
   }
 }
@@ -70,27 +88,33 @@ std::vector<std::pair<std::string, std::string>> seeds() {
       {"double", single("::armarx::DoubleVariantData", "2.988")},
       {"double", single("::armarx::DoubleVariantData", "12E+30")},
       {"string", single("::armarx::StringVariantData", R"("Close Preshape")")},
-      {"Vector3", single("::armarx::Vector3Base", R"({"x":775.0,"y":-2299.0,"z":0.9599999785423279})")},
-      {"Quaternion", single("::armarx::QuaternionBase", R"({"qw":1.0,"qx":0.0,"qy":0.0,"qz":0.0})")},
+      {"Vector3",
+       single("::armarx::Vector3Base", R"({"x":775.0,"y":-2299.0,"z":0.9599999785423279})")},
+      {"Quaternion",
+       single("::armarx::QuaternionBase", R"({"qw":1.0,"qx":0.0,"qy":0.0,"qz":0.0})")},
       {"Pose", single("::armarx::PoseBase", R"({"qw":1,"qx":0,"qy":0,"qz":0,"x":1,"y":2,"z":3})")},
       {"FramedPosition",
-       single("::armarx::FramedPositionBase", R"({"agent":"Armar3","frame":"Armar3_Base","x":140.0,"y":170.0,"z":960.0})")},
-      {"FramedDirection", single("::armarx::FramedDirectionBase", R"({"frame":"Root","x":1,"y":0,"z":0})")},
-      {"FramedOrientation",
-       single("::armarx::FramedOrientationBase", R"({"agent":"A","frame":"F","qw":1,"qx":0,"qy":0,"qz":0})")},
+       single("::armarx::FramedPositionBase",
+              R"({"agent":"Armar3","frame":"Armar3_Base","x":140.0,"y":170.0,"z":960.0})")},
+      {"FramedDirection",
+       single("::armarx::FramedDirectionBase", R"({"frame":"Root","x":1,"y":0,"z":0})")},
+      {"FramedOrientation", single("::armarx::FramedOrientationBase",
+                                   R"({"agent":"A","frame":"F","qw":1,"qx":0,"qy":0,"qz":0})")},
       {"FramedPose",
-       single("::armarx::FramedPoseBase",
-              R"({"agent":"Armar3","frame":"Root","qw":1.0,"qx":0.0,"qy":0.0,"qz":0.0,"x":1.5,"y":2.5,"z":3.5})")},
-      {"ChannelRef", single("::armarx::ChannelRefBase", R"({"channelName":"c","observerName":"o"})")},
-      {"DatafieldRef",
-       single("::armarx::DatafieldRefBase", R"({"channelName":"c","datafieldName":"d","observerName":"o"})")},
+       single(
+           "::armarx::FramedPoseBase",
+           R"({"agent":"Armar3","frame":"Root","qw":1.0,"qx":0.0,"qy":0.0,"qz":0.0,"x":1.5,"y":2.5,"z":3.5})")},
+      {"ChannelRef",
+       single("::armarx::ChannelRefBase", R"({"channelName":"c","observerName":"o"})")},
+      {"DatafieldRef", single("::armarx::DatafieldRefBase",
+                              R"({"channelName":"c","datafieldName":"d","observerName":"o"})")},
       {"List(string)", list(single("::armarx::StringVariantData", R"("RiceBox")") + "," +
                             single("::armarx::StringVariantData", R"("Grasp0")"))},
       {"List(float)", list(single("::armarx::FloatVariantData", "27.0"))},
       {"List(float)", list("")},
       {"List(Vector3)", list(single("::armarx::Vector3Base", R"({"x":1,"y":2,"z":3})"))},
-      {"Map(float)", map(R"("Elbow L":)" + single("::armarx::FloatVariantData", "0.25") + R"(,"Hand":)" +
-                         single("::armarx::FloatVariantData", "-1"))},
+      {"Map(float)", map(R"("Elbow L":)" + single("::armarx::FloatVariantData", "0.25") +
+                         R"(,"Hand":)" + single("::armarx::FloatVariantData", "-1"))},
       {"Map(float)", map("")},
   };
 }
@@ -135,18 +159,21 @@ TEST(ValueCheck, AcceptsMostDefaultsOfTheSamplesAndNoneTheDecoderRefuses) {
 TEST(ValueCheck, LeavesTheEdgesToTheDecoder) {
   // Each is refused by the fast path (not known); the decoder decides.
   const std::vector<std::pair<std::string, std::string>> notKnown = {
-      {"int", single("::armarx::IntVariantData", "2147483647")},       // 10 digits: in range, but not evident
-      {"int", single("::armarx::IntVariantData", "2147483648")},       // out of range
-      {"int", single("::armarx::IntVariantData", "3.0")},              // a whole float
+      {"int",
+       single("::armarx::IntVariantData", "2147483647")},  // 10 digits: in range, but not evident
+      {"int", single("::armarx::IntVariantData", "2147483648")},  // out of range
+      {"int", single("::armarx::IntVariantData", "3.0")},         // a whole float
       {"int", single("::armarx::IntVariantData", "1e2")},
-      {"float", single("::armarx::FloatVariantData", "1e39")},         // beyond a float
-      {"float", single("::armarx::FloatVariantData", "1e38")},         // fits, but too close to tell by digits
+      {"float", single("::armarx::FloatVariantData", "1e39")},  // beyond a float
+      {"float",
+       single("::armarx::FloatVariantData", "1e38")},  // fits, but too close to tell by digits
       {"double", single("::armarx::DoubleVariantData", "1e400")},      // beyond a double
       {"double", single("::armarx::DoubleVariantData", "1e-99999")},   // exponent of five digits
-      {"string", single("::armarx::StringVariantData", R"("a\"b")")},   // an escape
-      {"string", single("::armarx::StringVariantData", "\"caf\xc3\xa9\"")},  // non-ASCII
+      {"string", single("::armarx::StringVariantData", R"("a\"b")")},  // an escape
+      {"string", single("::armarx::StringVariantData", "\"caf\xc3\xa9\"")},          // non-ASCII
       {"string", "\xef\xbb\xbf" + single("::armarx::StringVariantData", R"("x")")},  // BOM
-      {"int", R"({"type":"::armarx::SingleVariantBase","type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::IntVariantData","value":1}})"},
+      {"int",
+       R"({"type":"::armarx::SingleVariantBase","type":"::armarx::SingleVariantBase","variant":{"typeName":"::armarx::IntVariantData","value":1}})"},
       {"Map(float)", map(R"("a":)" + single("::armarx::FloatVariantData", "1") + R"(,"a":)" +
                          single("::armarx::FloatVariantData", "2"))},  // a key twice
       {"Matrix", single("::armarx::MatrixFloatBase", R"({"rows":1,"cols":1,"data":[1]})")},
@@ -171,11 +198,13 @@ TEST(ValueCheck, RefusesWhatTheDecoderRefuses) {
       {"float", single("::armarx::NoSuchVariantData", "1")},
       {"bool", single("::armarx::BoolVariantData", "1")},
       {"bool", single("::armarx::BoolVariantData", "True")},
-      {"string", single("::armarx::StringVariantData", "\"tab\there\"")},  // a raw control character
+      {"string",
+       single("::armarx::StringVariantData", "\"tab\there\"")},  // a raw control character
       {"Vector3", single("::armarx::Vector3Base", R"({"x":1,"y":2})")},
       {"Vector3", single("::armarx::Vector3Base", R"({"x":1,"y":2,"z":"3"})")},
       {"FramedPosition", single("::armarx::FramedPositionBase", R"({"x":1,"y":2,"z":3})")},
-      {"FramedPosition", single("::armarx::FramedPositionBase", R"({"agent":1,"frame":"F","x":1,"y":2,"z":3})")},
+      {"FramedPosition",
+       single("::armarx::FramedPositionBase", R"({"agent":1,"frame":"F","x":1,"y":2,"z":3})")},
       {"ChannelRef", single("::armarx::ChannelRefBase", R"({"observerName":"o"})")},
       {"List(float)", single("::armarx::FloatVariantData", "1")},
       {"List(float)", list(single("::armarx::FloatVariantData", "1") + ",")},
@@ -194,9 +223,10 @@ TEST(ValueCheck, RefusesWhatTheDecoderRefuses) {
 }
 
 TEST(ValueCheck, WhiteSpaceAndExtraMembersAreAcceptedLikeTheDecoderDoes) {
-  std::string spaced = " {\n\t\"type\" : \"::armarx::SingleVariantBase\" , \"variant\" : { \"typeName\" : "
-                       "\"::armarx::Vector3Base\" , \"value\" : { \"x\" : 1 , \"y\" : 2 , \"z\" : 3 , "
-                       "\"extra\" : [ null , { \"a\" : [ ] } , -0.5e-3 ] } } } \r\n";
+  std::string spaced =
+      " {\n\t\"type\" : \"::armarx::SingleVariantBase\" , \"variant\" : { \"typeName\" : "
+      "\"::armarx::Vector3Base\" , \"value\" : { \"x\" : 1 , \"y\" : 2 , \"z\" : 3 , "
+      "\"extra\" : [ null , { \"a\" : [ ] } , -0.5e-3 ] } } } \r\n";
   EXPECT_TRUE(decodes(spaced, Type::parse("Vector3")));
   EXPECT_TRUE(json::knownValidArmarXValue(spaced, Type::parse("Vector3")));
 }

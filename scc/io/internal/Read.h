@@ -9,7 +9,7 @@
 namespace scc::io::detail {
 
 // Reports SCC0004 unless the root element is <expected>.
-bool expectRoot(const xmlNode* root, std::string_view expected, FileId file, const SourceManager& sources,
-                DiagnosticEngine& diags);
+bool expectRoot(const xmlNode* root, std::string_view expected, FileId file,
+                const SourceManager& sources, DiagnosticEngine& diags);
 
 }  // namespace scc::io::detail

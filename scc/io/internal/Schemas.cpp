@@ -19,9 +19,12 @@ namespace {
 
 std::string_view schemaText(SchemaKind kind) {
   switch (kind) {
-    case SchemaKind::Group: return kSchema_group;
-    case SchemaKind::State: return kSchema_state;
-    case SchemaKind::Profiles: return kSchema_profiles;
+    case SchemaKind::Group:
+      return kSchema_group;
+    case SchemaKind::State:
+      return kSchema_state;
+    case SchemaKind::Profiles:
+      return kSchema_profiles;
   }
   return kSchema_state;
 }
@@ -34,7 +37,8 @@ xmlSchemaPtr compiledSchema(SchemaKind kind) {
   auto index = static_cast<std::size_t>(kind);
   std::call_once(once[index], [&] {
     std::string_view text = schemaText(kind);
-    xmlSchemaParserCtxtPtr parser = xmlSchemaNewMemParserCtxt(text.data(), static_cast<int>(text.size()));
+    xmlSchemaParserCtxtPtr parser =
+        xmlSchemaNewMemParserCtxt(text.data(), static_cast<int>(text.size()));
     schemas[index] = xmlSchemaParse(parser);
     xmlSchemaFreeParserCtxt(parser);
   });
@@ -52,7 +56,8 @@ constexpr int kMaxSchemaErrorsPerFile = 20;
 
 std::string schemaMessage(const char* raw) {
   std::string m = raw != nullptr ? raw : "schema violation";
-  while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
+  while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
+    m.pop_back();
   // "Element 'Foo': ..." -> "<Foo>: ..." and "Element 'Foo', attribute 'bar': ..." ->
   // "<Foo> attribute 'bar': ...". The element's name ends at the first quote after it: the
   // first "': " would be the attribute's end in the second form.
@@ -83,14 +88,16 @@ void onSchemaError(void* userData, xmlErrorPtr error) {
 }  // namespace
 
 void compileSchemas() {
-  for (SchemaKind kind : {SchemaKind::Group, SchemaKind::State, SchemaKind::Profiles}) compiledSchema(kind);
+  for (SchemaKind kind : {SchemaKind::Group, SchemaKind::State, SchemaKind::Profiles})
+    compiledSchema(kind);
 }
 
 bool validateSchema(xmlDoc* doc, SchemaKind kind, FileId file, const SourceManager& sources,
                     DiagnosticEngine& diags) {
   xmlSchemaPtr schema = compiledSchema(kind);
   if (schema == nullptr) {
-    diags.report(Rule::SchemaViolation, SourceLoc{file, 0, 0, 0}, "internal error: scc's embedded schema does not compile");
+    diags.report(Rule::SchemaViolation, SourceLoc{file, 0, 0, 0},
+                 "internal error: scc's embedded schema does not compile");
     return false;
   }
   xmlSchemaValidCtxtPtr vctxt = xmlSchemaNewValidCtxt(schema);
@@ -100,7 +107,8 @@ bool validateSchema(xmlDoc* doc, SchemaKind kind, FileId file, const SourceManag
   xmlSchemaFreeValidCtxt(vctxt);
   if (vc.count > kMaxSchemaErrorsPerFile) {
     diags.report(Rule::SchemaViolation, SourceLoc{file, 0, 0, 0},
-                 std::to_string(vc.count - kMaxSchemaErrorsPerFile) + " more schema violations in this file not shown");
+                 std::to_string(vc.count - kMaxSchemaErrorsPerFile) +
+                     " more schema violations in this file not shown");
   }
   return rc == 0;
 }

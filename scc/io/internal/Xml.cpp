@@ -28,10 +28,11 @@ void initLibxml() {
   std::call_once(once, [] {
     xmlInitParser();
     // Never let libxml2 fetch anything: no external entity loader at all.
-    xmlSetExternalEntityLoader([](const char* url, const char*, xmlParserCtxtPtr) -> xmlParserInputPtr {
-      (void)url;
-      return nullptr;
-    });
+    xmlSetExternalEntityLoader(
+        [](const char* url, const char*, xmlParserCtxtPtr) -> xmlParserInputPtr {
+          (void)url;
+          return nullptr;
+        });
   });
 }
 
@@ -54,7 +55,8 @@ xmlParserCtxtPtr threadParserContext() {
 
 std::string cleanMessage(const char* message) {
   std::string m = message != nullptr ? message : "XML error";
-  while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
+  while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
+    m.pop_back();
   return m;
 }
 
@@ -153,13 +155,15 @@ DocPtr parseXml(FileId file, const SourceManager& sources, DiagnosticEngine& dia
   initLibxml();
   std::string_view text = sources.contents(file);
   if (text.size() > static_cast<std::size_t>(INT_MAX / 2)) {
-    diags.report(Rule::IoUnreadable, SourceLoc{file, 0, 0, 0}, "file is too large to be a statechart file (over 1 GiB)");
+    diags.report(Rule::IoUnreadable, SourceLoc{file, 0, 0, 0},
+                 "file is too large to be a statechart file (over 1 GiB)");
     return nullptr;
   }
   if (!checkText(file, text, sources, diags)) return nullptr;
   xmlParserCtxtPtr ctxt = threadParserContext();
   if (ctxt == nullptr) {
-    diags.report(Rule::IoUnreadable, SourceLoc{file, 0, 0, 0}, "out of memory creating the XML parser");
+    diags.report(Rule::IoUnreadable, SourceLoc{file, 0, 0, 0},
+                 "out of memory creating the XML parser");
     return nullptr;
   }
   ParseContext pc{file, &sources, &diags};
@@ -174,13 +178,15 @@ DocPtr parseXml(FileId file, const SourceManager& sources, DiagnosticEngine& dia
   // XML_PARSE_COMPACT keeps short text (most attribute values) inside its node instead of in an
   // allocation of its own; it only asks that the tree is not modified, and scc only reads it.
   const int options = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOCDATA | XML_PARSE_COMPACT;
-  xmlDoc* doc = xmlCtxtReadMemory(ctxt, text.data(), static_cast<int>(text.size()), path.c_str(), nullptr, options);
+  xmlDoc* doc = xmlCtxtReadMemory(ctxt, text.data(), static_cast<int>(text.size()), path.c_str(),
+                                  nullptr, options);
   bool wellFormed = ctxt->wellFormed != 0;
   ctxt->_private = nullptr;
   DocPtr result(doc);
   if (pc.doctypeRefused) return nullptr;
   if (!result || !wellFormed) {
-    if (!pc.reported) diags.report(Rule::XmlMalformed, SourceLoc{file, 1, 1, 0}, "XML is not well-formed");
+    if (!pc.reported)
+      diags.report(Rule::XmlMalformed, SourceLoc{file, 1, 1, 0}, "XML is not well-formed");
     return nullptr;
   }
   if (xmlDocGetRootElement(result.get()) == nullptr) {
@@ -198,7 +204,8 @@ namespace {
 // If a comment, CDATA section or processing instruction starts at `pos`, the offset just past
 // its end (the end of the text if it is not closed); else `pos`.
 std::size_t endOfNonElement(std::string_view text, std::size_t pos) {
-  if (pos + 1 >= text.size() || (text[pos + 1] != '!' && text[pos + 1] != '?')) return pos;  // the usual case
+  if (pos + 1 >= text.size() || (text[pos + 1] != '!' && text[pos + 1] != '?'))
+    return pos;  // the usual case
   struct Span {
     std::string_view open, close;
   };
@@ -225,7 +232,8 @@ SourceLoc LocationCursor::locate(const xmlNode* element) {
     }
     if (text_.compare(pos + 1, tag.size(), tag) == 0) {
       char next = pos + 1 + tag.size() < text_.size() ? text_[pos + 1 + tag.size()] : '>';
-      if (next == ' ' || next == '\t' || next == '\n' || next == '\r' || next == '/' || next == '>') break;
+      if (next == ' ' || next == '\t' || next == '\n' || next == '\r' || next == '/' || next == '>')
+        break;
     }
     ++pos;
   }
@@ -278,10 +286,12 @@ SourceLoc locateNode(const xmlNode* node, FileId file, const SourceManager& sour
 
 std::optional<std::string> attribute(const xmlNode* element, const char* attr) {
   for (const xmlAttr* a = element->properties; a != nullptr; a = a->next) {
-    if (std::string_view(reinterpret_cast<const char*>(a->name)) != attr || a->ns != nullptr) continue;
+    if (std::string_view(reinterpret_cast<const char*>(a->name)) != attr || a->ns != nullptr)
+      continue;
     const xmlNode* c = a->children;
     if (c == nullptr) return std::string();
-    if (c->next == nullptr && c->type == XML_TEXT_NODE) return std::string(reinterpret_cast<const char*>(c->content));
+    if (c->next == nullptr && c->type == XML_TEXT_NODE)
+      return std::string(reinterpret_cast<const char*>(c->content));
     xmlChar* v = xmlNodeListGetString(element->doc, c, 1);
     std::string s = v != nullptr ? reinterpret_cast<const char*>(v) : "";
     xmlFree(v);

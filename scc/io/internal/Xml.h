@@ -29,11 +29,11 @@ DocPtr parseXml(FileId file, const SourceManager& sources, DiagnosticEngine& dia
 // Computes element locations in document order: each element's '<' is searched forward from
 // the previous one, and checked against the line libxml2 recorded.
 class LocationCursor {
-public:
+ public:
   LocationCursor(FileId file, const SourceManager& sources);
   SourceLoc locate(const xmlNode* element);
 
-private:
+ private:
   // Line and column of `pos`, counted on from the last position (the cursor only moves forward;
   // the same result as SourceManager::locationOf, without its line table).
   SourceLoc at(std::size_t pos);
@@ -42,9 +42,9 @@ private:
   const SourceManager& sources_;
   std::string_view text_;
   std::size_t offset_ = 0;
-  std::size_t counted_ = 0;     // line breaks are counted up to here
-  std::uint32_t line_ = 1;      // the line of counted_
-  std::size_t lineStart_ = 0;   // the offset where that line starts
+  std::size_t counted_ = 0;    // line breaks are counted up to here
+  std::uint32_t line_ = 1;     // the line of counted_
+  std::size_t lineStart_ = 0;  // the offset where that line starts
 };
 
 // Location of a node when no cursor is at hand (schema errors): searched backwards from the

@@ -6,7 +6,7 @@
 namespace scc::io::detail {
 
 class XmlOut {
-public:
+ public:
   XmlOut();
   // <tag
   XmlOut& open(std::string_view tag);
@@ -28,7 +28,7 @@ public:
   XmlOut& openList(std::string_view tag) { return open(tag).endOpen(); }
   std::string finish();
 
-private:
+ private:
   void indent();
   std::string out_;
   int depth_ = 0;

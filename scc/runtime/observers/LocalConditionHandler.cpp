@@ -44,7 +44,7 @@ std::optional<Value> LocalConditionHandler::read(std::string_view datafield) con
 }
 
 std::uint64_t LocalConditionHandler::install(const ConditionSpec& spec, const ConditionOwner& owner,
-                                        std::function<void()> fire, std::string& error) {
+                                             std::function<void()> fire, std::string& error) {
   std::uint64_t id = 0;
   {
     std::lock_guard lock(mutex_);

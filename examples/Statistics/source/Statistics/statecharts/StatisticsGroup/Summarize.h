@@ -6,7 +6,7 @@
 namespace StatisticsGroup {
 
 class Summarize : public SummarizeGeneratedBase<Summarize> {
-public:
+ public:
   // Coordination only: decide at once when there is nothing to do.
   void onEnter() override;
   // The computation runs on a worker thread, with a stop check in its loop.

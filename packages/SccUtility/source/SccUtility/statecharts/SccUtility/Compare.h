@@ -6,7 +6,7 @@
 namespace SccUtility {
 
 class Compare : public CompareGeneratedBase<Compare> {
-public:
+ public:
   void onEnter() override;
 };
 

@@ -6,7 +6,7 @@
 namespace SccUtility {
 
 class Counter : public CounterGeneratedBase<Counter> {
-public:
+ public:
   void onEnter() override;
 };
 

@@ -7,11 +7,11 @@
 namespace SccUtility {
 
 class Crash : public CrashGeneratedBase<Crash> {
-public:
+ public:
   void onEnter() override;
   void run() override;
 
-private:
+ private:
   std::string mode_;
   int afterMs_ = 0;
 };

@@ -2,6 +2,8 @@
 
 namespace SccUtility {
 
-void Fail::onEnter() { fail(in.getreason()); }
+void Fail::onEnter() {
+  fail(in.getreason());
+}
 
 }  // namespace SccUtility

@@ -6,7 +6,7 @@
 namespace SccUtility {
 
 class Fail : public FailGeneratedBase<Fail> {
-public:
+ public:
   void onEnter() override;
 };
 

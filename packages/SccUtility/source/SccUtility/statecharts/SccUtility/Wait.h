@@ -6,7 +6,7 @@
 namespace SccUtility {
 
 class Wait : public WaitGeneratedBase<Wait> {
-public:
+ public:
   void onEnter() override;
 };
 

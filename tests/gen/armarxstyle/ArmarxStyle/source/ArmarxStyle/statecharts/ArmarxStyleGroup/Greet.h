@@ -6,7 +6,7 @@
 namespace ArmarxStyleGroup {
 
 class Greet : public GreetGeneratedBase<Greet> {
-public:
+ public:
   void onEnter() override;
 };
 

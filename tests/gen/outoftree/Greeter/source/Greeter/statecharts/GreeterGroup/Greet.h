@@ -5,7 +5,7 @@
 namespace GreeterGroup {
 
 class Greet : public GreetGeneratedBase<Greet> {
-public:
+ public:
   void onEnter() override;
 };
 
