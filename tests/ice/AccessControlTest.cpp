@@ -117,9 +117,10 @@ TEST(IceAccessControl, WithoutTheRunsSecretNothingOfTheRunCanBeListedCalledOrReR
   EXPECT_TRUE(refused([&] { objects->removeObject(Ice::stringToIdentity(adapter)); }));
   EXPECT_TRUE(refused([&] { offererPrx->ping(); }));
   EXPECT_TRUE(refused([&] { offererPrx->breakVisit(1); }));
-  EXPECT_TRUE(refused([&] {
-    offererPrx->ping({{wire::kRunSecretContextKey, "0" + secret.substr(1)}});
-  })) << "a wrong secret is no secret";
+  // One character changed (a secret may itself start with '0').
+  const std::string wrong = (secret[0] == '0' ? "1" : "0") + secret.substr(1);
+  EXPECT_TRUE(refused([&] { offererPrx->ping({{wire::kRunSecretContextKey, wrong}}); }))
+      << "a wrong secret is no secret";
 
   // The run was not disturbed: the offerer is still registered, and a stop breaks Hold there.
   EXPECT_NE(locator->findAdapterById(adapter, withSecret), nullptr);
