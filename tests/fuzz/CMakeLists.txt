@@ -9,7 +9,7 @@ endif()
 # (-fsanitize=fuzzer-no-link): linking the normal shared libraries would leave the code under
 # test invisible to the fuzzer. The libraries' own source lists are the one place they are named.
 set(fuzz_scc_sources)
-foreach(lib scc_support scc_model scc_io scc_resolve scc_check)
+foreach(lib scc_support scc_model scc_json scc_io scc_resolve scc_check)
   get_target_property(dir ${lib} SOURCE_DIR)
   get_target_property(srcs ${lib} SOURCES)
   foreach(s IN LISTS srcs)
