@@ -7,20 +7,9 @@ add_library(scc_cli_commands STATIC Session.cpp ValidateCommand.cpp FormatComman
 target_link_libraries(scc_cli_commands PUBLIC scc_check scc_gen scc_launch)
 target_compile_definitions(scc_cli_commands PRIVATE SCC_VERSION="${PROJECT_VERSION}")
 scc_warnings(scc_cli_commands)
-# scc clone and scc lint; the Clang library they use is loaded at run time (ToolingLoader.cpp).
-target_sources(scc_cli_commands PRIVATE CloneCommand.cpp CloneCode.cpp LintCommand.cpp GroupCompileFlags.cpp
-                                        ToolingLoader.cpp)
-target_link_libraries(scc_cli_commands PUBLIC scc_clone ${CMAKE_DL_LIBS})
-get_target_property(scc_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-list(GET scc_eigen_include 0 scc_eigen_include)
-target_compile_definitions(scc_cli_commands PRIVATE SCC_SOURCE_INCLUDE_DIR="${PROJECT_SOURCE_DIR}"
-                                                    SCC_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
-                                                    SCC_EIGEN_INCLUDE_DIR="${scc_eigen_include}")
-if(SCC_WITH_TOOLING)
-  target_compile_definitions(scc_cli_commands PRIVATE SCC_TOOLING_BUILD_PATH="$<TARGET_FILE:scc_tooling>")
-else()
-  target_compile_definitions(scc_cli_commands PRIVATE SCC_TOOLING_BUILD_PATH="")
-endif()
+# scc clone and scc lint; the Clang library they use is loaded at run time (scc/usercode).
+target_sources(scc_cli_commands PRIVATE CloneCommand.cpp LintCommand.cpp)
+target_link_libraries(scc_cli_commands PUBLIC scc_usercode)
 # mimalloc replaces malloc in the two executables (the libraries and the user's plugins then
 # allocate through it too): loading 10k XML files is a malloc of every node and attribute, and
 # glibc's per-thread arenas took a fifth of scc generate's instructions (bench/HISTORY.md,

@@ -12,7 +12,7 @@
 #include "scc/clone/ProfilesFile.h"
 #include "scc/support/ParallelFor.h"
 #include "scc/support/Paths.h"
-#include "tools/CloneCode.h"
+#include "scc/usercode/CloneCode.h"
 #include "tools/Commands.h"
 #include "tools/Session.h"
 
@@ -93,7 +93,8 @@ int runClone(const CloneOptions& options) {
                                            : std::nullopt);
   std::vector<clone::ClonedGroup> clones =
       clone::cloneGroups(session.workspace, plan, destination, uuids, session.diags);
-  fillCodeAndCopies(session, plan, clones, options.jobs != 0 ? options.jobs : defaultThreads());
+  usercode::fillCodeAndCopies(session.workspace, plan, clones,
+                              options.jobs != 0 ? options.jobs : defaultThreads());
   bool writable = clone::checkOutputs(clones, session.sources, session.diags);
   // --into: the profiles the clones name must be defined in the package they go to.
   std::optional<clone::ProfilesUpdate> profiles;

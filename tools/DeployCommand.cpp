@@ -1,12 +1,9 @@
 // scc deploy: the IceGrid application descriptor for the offerers of a statechart's groups
 // (DeployDescriptor.h), placed on the hosts the user names. `scc run --locator` then runs the
 // chart with those offerers instead of starting its own.
-#include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
@@ -14,6 +11,7 @@
 #include "scc/launch/DeployDescriptor.h"
 #include "scc/launch/TopGroup.h"
 #include "scc/resolve/Resolver.h"
+#include "scc/support/Files.h"
 #include "scc/support/Text.h"
 #include "tools/Commands.h"
 #include "tools/Session.h"
@@ -65,9 +63,8 @@ std::string absolute(const std::string& p) {
   return a.empty() ? p : a.string();
 }
 
-// Writes `text` to `path` through a temporary file in the same folder and a rename, so that a
-// failure leaves no half-written file, and an existing file (or a symlink: it is replaced, not
-// written through) is only replaced with --force.
+// Writes `text` to `path` (replaceFile: no half-written file, a symlink replaced rather than
+// written through); an existing file only with --force.
 bool writeOutput(const std::string& path, const std::string& text, bool force, std::string& error) {
   std::error_code ec;
   fs::file_status st = fs::symlink_status(path, ec);
@@ -87,33 +84,9 @@ bool writeOutput(const std::string& path, const std::string& text, bool force, s
     error = "cannot write '" + path + "': no folder '" + dir.string() + "'";
     return false;
   }
-  std::string tmp = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
-  int fd = mkstemp(tmp.data());
-  if (fd < 0) {
-    error = "cannot write in '" + dir.string() + "'";
-    return false;
-  }
-  close(fd);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      std::remove(tmp.c_str());
-      error = "cannot write '" + tmp + "'";
-      return false;
-    }
-  }
-  fs::permissions(tmp,
-                  fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
-                      fs::perms::others_read,
-                  ec);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    error = "cannot replace '" + path + "'";
-    return false;
-  }
-  return true;
+  constexpr auto kReadable = fs::perms::owner_read | fs::perms::owner_write |
+                             fs::perms::group_read | fs::perms::others_read;
+  return replaceFile(target, text, kReadable, error);
 }
 
 }  // namespace

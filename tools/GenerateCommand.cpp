@@ -1,14 +1,13 @@
 // scc generate: typed C++ wrappers, user-code skeletons and the plugin entry of groups.
 #include <algorithm>
-#include <atomic>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
 
 #include "scc/check/Validator.h"
+#include "scc/gen/GeneratedOutput.h"
 #include "scc/gen/GroupGenerator.h"
-#include "scc/support/Files.h"
 #include "scc/support/OutputFolder.h"
 #include "scc/support/ParallelFor.h"
 #include "tools/Commands.h"
@@ -19,62 +18,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct WriteCounts {
-  std::atomic<int> written{0};
-  std::atomic<int> unchanged{0};
-};
-
-bool writeInside(const OutputFolder& folder, const gen::GeneratedFile& file, Session& session,
-                 bool neverOverwrite, WriteCounts& counts) {
-  fs::path dest = folder.root() / file.path;
-  auto where = [&] { return SourceLoc{session.sources.addPath(dest.string()), 0, 0, 0}; };
-  if (!folder.admits(dest)) {
-    session.diags.report(Rule::GenerateOutsideOutput, where(),
-                         "refusing to write outside '" + folder.root().string() + "'");
-    return false;
-  }
-  std::error_code ec;
-  if (neverOverwrite && fs::exists(dest, ec)) return true;  // the user's file: never touched
-  std::string error;
-  bool wrote = false;
-  if (!writeFileIfChanged(dest, file.contents, error, &wrote)) {
-    session.diags.report(Rule::GenerateWriteFailed, where(), error);
-    return false;
-  }
-  (wrote ? counts.written : counts.unchanged)++;
-  if (wrote && neverOverwrite)
-    std::cerr << "scc generate: wrote skeleton " << dest.string() << '\n';
-  return true;
-}
-
-std::string escapeMake(const std::string& path) {
-  std::string out;
-  for (char c : path) {
-    if (c == ' ' || c == '#' || c == ':') out += '\\';
-    if (c == '$') out += '$';
-    out += c;
-  }
-  return out;
-}
-
-// "<first output>: <every XML file the group's code depends on>": Ninja and CMake need one
-// target per depfile; the other outputs are written by the same command.
-void writeDepfile(const std::string& path, const fs::path& outDir,
-                  const std::vector<const model::Group*>& groups, Session& session) {
-  std::string rule;
-  for (const model::Group* g : groups) {
-    if (rule.empty())
-      rule =
-          escapeMake(fs::absolute(outDir / g->name / (g->name + "Plugin.generated.cpp")).string()) +
-          ":";
-    for (const fs::path& p : gen::generationInputs(session.workspace, *g))
-      rule += " " + escapeMake(fs::absolute(p).string());
-  }
-  std::string error;
-  if (!writeFileIfChanged(path, rule + "\n", error)) {
-    session.diags.report(Rule::GenerateWriteFailed,
-                         SourceLoc{session.sources.addPath(path), 0, 0, 0}, error);
-  }
+// A skeleton written is the user's file from now on: say where it is.
+void writeInside(const resolve::Workspace& ws, const OutputFolder& folder,
+                 const gen::GeneratedFile& file, bool skeleton, gen::WriteCounts& counts) {
+  if (gen::writeGenerated(ws, folder, file, skeleton, counts) == gen::Written::Written && skeleton)
+    std::cerr << "scc generate: wrote skeleton " << (folder.root() / file.path).string() << '\n';
 }
 
 }  // namespace
@@ -131,14 +79,14 @@ int runGenerate(const GenerateOptions& options) {
   const OutputFolder output(outDir);
   std::optional<OutputFolder> skeletonFolder;
   if (options.skeletons) skeletonFolder.emplace(*options.skeletons);
-  WriteCounts counts;
+  gen::WriteCounts counts;
   auto generate = [&](const model::Group& g, const gen::TemplateSet& set) {
     fs::path userCode = options.skeletons
                             ? fs::path(*options.skeletons)
                             : (options.userCode ? fs::path(*options.userCode) : g.dir);
     if (skeletonFolder && !options.listOutputs) {
       for (const gen::GeneratedFile& f : gen::skeletonFiles(g, set))
-        writeInside(*skeletonFolder, f, session, true, counts);
+        writeInside(session.workspace, *skeletonFolder, f, true, counts);
     }
     auto files = gen::generateGroup(session.workspace, g, userCode, set, session.diags);
     if (!files) return;
@@ -146,7 +94,7 @@ int runGenerate(const GenerateOptions& options) {
       if (options.listOutputs) {
         std::cout << (outDir / f.path).string() << '\n';
       } else {
-        writeInside(output, f, session, false, counts);
+        writeInside(session.workspace, output, f, false, counts);
       }
     }
   };
@@ -165,7 +113,7 @@ int runGenerate(const GenerateOptions& options) {
     generate(*groups[k], worker == 0 ? *templates : *sets[worker - 1]);
   });
   if (options.depfile && !options.listOutputs && !session.diags.hasErrors())
-    writeDepfile(*options.depfile, outDir, groups, session);
+    gen::writeDepfile(session.workspace, *options.depfile, outDir, groups);
   int status = session.finish();
   if (!options.listOutputs && status == kExitOk) {
     std::cerr << "scc generate: " << counts.written << " written, " << counts.unchanged

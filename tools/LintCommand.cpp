@@ -5,10 +5,11 @@
 #include <iostream>
 #include <map>
 
+#include "scc/support/TempDir.h"
+#include "scc/usercode/CompileFlags.h"
+#include "scc/usercode/ToolingLoader.h"
 #include "tools/Commands.h"
-#include "tools/GroupCompileFlags.h"
 #include "tools/Session.h"
-#include "tools/ToolingLoader.h"
 
 namespace scc::tools {
 namespace fs = std::filesystem;
@@ -69,7 +70,7 @@ int runLint(const LintOptions& options) {
     tooling::LintJob job = jobFor(*g, options);
     if (job.files.empty()) continue;
     std::string error;
-    tooling::Tooling* tool = loadTooling(error);
+    tooling::Tooling* tool = usercode::loadTooling(error);
     if (tool == nullptr) {
       session.diags.report(Rule::LintNoTooling,
                            SourceLoc{session.sources.addPath(g->file.string()), 0, 0, 0},
@@ -77,7 +78,7 @@ int runLint(const LintOptions& options) {
       break;
     }
     TempDir scratch;
-    auto flags = groupCompileFlags(session, *g, scratch.path());
+    auto flags = usercode::groupCompileFlags(session.workspace, *g, scratch.path());
     if (!flags) continue;
     job.compileArgs = *flags;
     tool->lint(job, session.sources, session.diags);

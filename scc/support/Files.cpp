@@ -97,6 +97,65 @@ std::optional<std::string> readFile(const fs::path& path, std::string& error, bo
   return data;
 }
 
+namespace {
+
+// The permissions of a file created as usual: 0666 less the umask. Read from /proc, since
+// umask() can only be read by setting it, which would race with threads creating files.
+fs::perms newFilePerms() {
+  static const fs::perms perms = [] {
+    unsigned mask = 022;
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);) {
+      if (line.rfind("Umask:", 0) == 0)
+        mask = static_cast<unsigned>(std::stoul(line.substr(6), nullptr, 8));
+    }
+    return static_cast<fs::perms>(0666U & ~mask);
+  }();
+  return perms;
+}
+
+}  // namespace
+
+bool replaceFile(const fs::path& path, const std::string& contents, std::optional<fs::perms> perms,
+                 std::string& error) {
+  fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  // mkstemp creates the file exclusively: a file or symlink that someone placed at a guessed
+  // name is never written through.
+  std::string tmp = (dir / ("." + path.filename().string() + ".scc-XXXXXX")).string();
+  int fd = ::mkstemp(tmp.data());
+  if (fd < 0) {
+    error = "cannot write in " + dir.string() + ": " + std::strerror(errno);
+    return false;
+  }
+  const char* data = contents.data();
+  std::size_t left = contents.size();
+  while (left > 0) {
+    ssize_t n = ::write(fd, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error = "cannot write " + tmp + ": " + std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      return false;
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  // Best effort: a file that could be written keeps working with mkstemp's 0600.
+  (void)::fchmod(fd, static_cast<mode_t>(perms.value_or(newFilePerms())));
+  if (::close(fd) != 0) {
+    error = "cannot write " + tmp + ": " + std::strerror(errno);
+    ::unlink(tmp.c_str());
+    return false;
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    error = "cannot replace " + path.string() + ": " + std::strerror(errno);
+    ::unlink(tmp.c_str());
+    return false;
+  }
+  return true;
+}
+
 bool writeFileIfChanged(const fs::path& path, const std::string& contents, std::string& error,
                         bool* wrote) {
   if (wrote != nullptr) *wrote = false;
@@ -129,25 +188,7 @@ bool writeFileIfChanged(const fs::path& path, const std::string& contents, std::
     perms = st.permissions();
   }
   ec.clear();
-  // Write to a temporary file and rename, so a crash never leaves a half-written file.
-  fs::path tmp = target;
-  tmp += ".scc-tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    if (!out) {
-      error = "cannot write " + tmp.string() + ": " + std::strerror(errno);
-      return false;
-    }
-  }
-  if (perms) fs::permissions(tmp, *perms, ec);  // best effort: a file we could write keeps working
-  ec.clear();
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    error = "cannot replace " + target.string() + ": " + ec.message();
-    return false;
-  }
+  if (!replaceFile(target, contents, perms, error)) return false;
   if (wrote != nullptr) *wrote = true;
   return true;
 }

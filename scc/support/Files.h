@@ -29,8 +29,14 @@ bool staysInside(const std::filesystem::path& relative);
 // (reading them reports the real error).
 bool resolvesInside(const std::filesystem::path& base, const std::filesystem::path& path);
 
-// Writes `contents` unless the file already holds exactly that; returns true if it wrote.
-// On failure sets `error` and returns false.
+// Writes `contents` to `path` through a temporary file in the same folder and a rename, so that
+// a failure leaves no half-written file; a symlink at `path` is replaced, not written through.
+// The file gets `perms`, else those of a file created as usual (0666 less the umask).
+bool replaceFile(const std::filesystem::path& path, const std::string& contents,
+                 std::optional<std::filesystem::perms> perms, std::string& error);
+
+// Writes `contents` (through replaceFile) unless the file already holds exactly that; returns true
+// if it wrote. On failure sets `error` and returns false.
 bool writeFileIfChanged(const std::filesystem::path& path, const std::string& contents,
                         std::string& error, bool* wrote = nullptr);
 

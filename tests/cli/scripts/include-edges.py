@@ -23,6 +23,7 @@ ALLOWED = {
     "gen": BASE | {"model", "json", "io", "resolve"},
     "clone": BASE | {"model", "io", "resolve"},
     "tooling": BASE,
+    "usercode": BASE | {"model", "json", "io", "resolve", "gen", "clone", "tooling"},
     "runtime": BASE | {"model", "json"},
     "runtime/components": BASE | {"model", "json", "runtime"},
     "runtime/observers": BASE | {"model", "json", "runtime", "runtime/components"},
@@ -30,7 +31,8 @@ ALLOWED = {
     "sim": RUNTIME,
     "launch": RUNTIME | {"io", "resolve", "check", "wire", "sim"},
     # The programs: every layer, and the Clang library only through its loader's interface.
-    "tools": RUNTIME | {"io", "resolve", "check", "gen", "clone", "tooling", "wire", "sim", "launch"},
+    "tools": RUNTIME | {"io", "resolve", "check", "gen", "clone", "tooling", "usercode", "wire", "sim",
+                        "launch"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"((?:scc/)?(?:[a-z_]+/)*)[A-Za-z0-9_.]+\.h"')
 

@@ -7,22 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "tools/Session.h"
+#include "scc/resolve/Workspace.h"
 
-namespace scc::tools {
-
-// A temporary folder removed with the object.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+namespace scc::usercode {
 
 // The flags that find scc's runtime headers and Eigen, a part of every group's flags.
 std::vector<std::string> sharedCompileFlags();
@@ -32,9 +19,9 @@ std::vector<std::string> sharedCompileFlags();
 inline constexpr const char* kSharedHeader = "scc/runtime/GeneratedState.h";
 
 // Generates the group's headers under `scratch` and returns the flags (absolute paths only);
-// nullopt (reported) when the group cannot be generated.
-std::optional<std::vector<std::string>> groupCompileFlags(Session& session,
+// nullopt (reported in `ws`'s diagnostics) when the group cannot be generated.
+std::optional<std::vector<std::string>> groupCompileFlags(const resolve::Workspace& ws,
                                                           const model::Group& group,
                                                           const std::filesystem::path& scratch);
 
-}  // namespace scc::tools
+}  // namespace scc::usercode

@@ -6,9 +6,9 @@
 
 #include "scc/tooling/Tooling.h"
 
-namespace scc::tools {
+namespace scc::usercode {
 
 // Null, with `error` saying why, when the library cannot be loaded. Loaded once per process.
 tooling::Tooling* loadTooling(std::string& error);
 
-}  // namespace scc::tools
+}  // namespace scc::usercode

@@ -1,29 +1,30 @@
-#include "tools/CloneCode.h"
+#include "scc/usercode/CloneCode.h"
 
 #include "scc/support/Files.h"
-#include "tools/GroupCompileFlags.h"
-#include "tools/ToolingLoader.h"
+#include "scc/support/TempDir.h"
+#include "scc/usercode/CompileFlags.h"
+#include "scc/usercode/ToolingLoader.h"
 
-namespace scc::tools {
+namespace scc::usercode {
 namespace fs = std::filesystem;
 
 namespace {
 
-SourceLoc fileLoc(Session& session, const fs::path& path) {
-  return {session.sources.addPath(path.string()), 0, 0, 0};
+SourceLoc fileLoc(const resolve::Workspace& ws, const fs::path& path) {
+  return {ws.sources().addPath(path.string()), 0, 0, 0};
 }
 
-void fillCopy(Session& session, const model::Group& original, clone::OutputFile& f) {
+void fillCopy(const resolve::Workspace& ws, const model::Group& original, clone::OutputFile& f) {
   std::string error;
   auto text = readFile(f.source, error);
   if (!text) {
-    session.diags.report(Rule::IoUnreadable, fileLoc(session, f.source), error);
+    ws.diagnostics().report(Rule::IoUnreadable, fileLoc(ws, f.source), error);
     return;
   }
   f.contents = std::move(*text);
   if (f.contents.find(original.name) != std::string::npos) {
-    session.diags.report(
-        Rule::CloneFileCopied, fileLoc(session, f.source),
+    ws.diagnostics().report(
+        Rule::CloneFileCopied, fileLoc(ws, f.source),
         "this file names group '" + original.name +
             "'; it is not C++, so scc clone copies it unchanged: check it in the clone");
   }
@@ -40,12 +41,12 @@ std::vector<tooling::GroupRename> renamesFor(const clone::ClonePlan& plan,
 }
 
 // What the rewriting of one group's code needs; its headers are generated into `scratch`.
-std::optional<tooling::RewriteJob> jobFor(Session& session, const clone::ClonePlan& plan,
-                                          const clone::ClonedGroup& c,
+std::optional<tooling::RewriteJob> jobFor(const resolve::Workspace& ws,
+                                          const clone::ClonePlan& plan, const clone::ClonedGroup& c,
                                           const std::vector<clone::OutputFile*>& code,
                                           const fs::path& scratch) {
   const model::Group& original = *c.planned->group;
-  auto flags = groupCompileFlags(session, original, scratch);
+  auto flags = groupCompileFlags(ws, original, scratch);
   if (!flags) return std::nullopt;
   tooling::RewriteJob job;
   job.groupDir = fs::absolute(original.dir);  // Clang runs each file in its own folder
@@ -60,14 +61,14 @@ std::optional<tooling::RewriteJob> jobFor(Session& session, const clone::ClonePl
   return job;
 }
 
-bool loadedTooling(Session& session, const clone::ClonedGroup& c,
+bool loadedTooling(const resolve::Workspace& ws, const clone::ClonedGroup& c,
                    const std::vector<clone::OutputFile*>& code, tooling::Tooling*& tool) {
   if (tool != nullptr) return true;
   std::string error;
   tool = loadTooling(error);
   if (tool != nullptr) return true;
-  session.diags
-      .report(Rule::CloneNoTooling, fileLoc(session, code.front()->source),
+  ws.diagnostics()
+      .report(Rule::CloneNoTooling, fileLoc(ws, code.front()->source),
               "group '" + c.planned->group->name +
                   "' has C++ user code, which scc clone rewrites with Clang, but " + error)
       .note("build scc with SCC_WITH_TOOLING=ON (Debian: libclang-19-dev, llvm-19-dev)");
@@ -76,7 +77,7 @@ bool loadedTooling(Session& session, const clone::ClonedGroup& c,
 
 }  // namespace
 
-void fillCodeAndCopies(Session& session, const clone::ClonePlan& plan,
+void fillCodeAndCopies(const resolve::Workspace& ws, const clone::ClonePlan& plan,
                        std::vector<clone::ClonedGroup>& clones, unsigned threads) {
   // All groups' code is rewritten in one go: one precompiled header, all threads busy.
   tooling::Tooling* tool = nullptr;
@@ -86,11 +87,11 @@ void fillCodeAndCopies(Session& session, const clone::ClonePlan& plan,
   for (clone::ClonedGroup& c : clones) {
     std::vector<clone::OutputFile*> code;
     for (clone::OutputFile& f : c.files) {
-      if (f.kind == clone::FileKind::Copy) fillCopy(session, *c.planned->group, f);
+      if (f.kind == clone::FileKind::Copy) fillCopy(ws, *c.planned->group, f);
       if (f.kind == clone::FileKind::Code) code.push_back(&f);
     }
-    if (code.empty() || !loadedTooling(session, c, code, tool)) continue;
-    if (auto job = jobFor(session, plan, c, code, scratch.path())) {
+    if (code.empty() || !loadedTooling(ws, c, code, tool)) continue;
+    if (auto job = jobFor(ws, plan, c, code, scratch.path())) {
       jobs.push_back(std::move(*job));
       codeOfJob.push_back(std::move(code));
     }
@@ -101,7 +102,7 @@ void fillCodeAndCopies(Session& session, const clone::ClonePlan& plan,
   options.sharedHeaders = {kSharedHeader};
   options.sharedArgs = sharedCompileFlags();
   options.scratchDir = scratch.path();
-  auto texts = tool->rewrite(jobs, options, session.sources, session.diags);
+  auto texts = tool->rewrite(jobs, options, ws.sources(), ws.diagnostics());
   for (const auto& code : codeOfJob) {
     for (clone::OutputFile* f : code) {
       auto it = texts.find(fs::absolute(f->source));
@@ -110,4 +111,4 @@ void fillCodeAndCopies(Session& session, const clone::ClonePlan& plan,
   }
 }
 
-}  // namespace scc::tools
+}  // namespace scc::usercode

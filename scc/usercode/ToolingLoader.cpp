@@ -1,4 +1,4 @@
-#include "tools/ToolingLoader.h"
+#include "scc/usercode/ToolingLoader.h"
 
 #include <dlfcn.h>
 
@@ -8,7 +8,7 @@
 
 #include "scc/support/Paths.h"
 
-namespace scc::tools {
+namespace scc::usercode {
 namespace fs = std::filesystem;
 
 namespace {
@@ -47,4 +47,4 @@ tooling::Tooling* loadTooling(std::string& error) {
   return loaded.get();
 }
 
-}  // namespace scc::tools
+}  // namespace scc::usercode

@@ -1,12 +1,10 @@
-#include "tools/GroupCompileFlags.h"
-
-#include <cstdlib>
+#include "scc/usercode/CompileFlags.h"
 
 #include "scc/gen/GroupGenerator.h"
 #include "scc/support/Files.h"
 #include "scc/support/Paths.h"
 
-namespace scc::tools {
+namespace scc::usercode {
 namespace fs = std::filesystem;
 
 namespace {
@@ -23,31 +21,21 @@ fs::path sccIncludeDir() {
 
 }  // namespace
 
-TempDir::TempDir() {
-  std::string pattern = (fs::temp_directory_path() / "scc-XXXXXX").string();
-  if (::mkdtemp(pattern.data()) != nullptr) path_ = pattern;
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  if (!path_.empty()) fs::remove_all(path_, ec);
-}
-
-std::optional<std::vector<std::string>> groupCompileFlags(Session& session,
+std::optional<std::vector<std::string>> groupCompileFlags(const resolve::Workspace& ws,
                                                           const model::Group& group,
                                                           const fs::path& scratch) {
   auto templates =
-      gen::TemplateSet::load(gen::defaultTemplatesDir(), session.sources, session.diags);
+      gen::TemplateSet::load(gen::defaultTemplatesDir(), ws.sources(), ws.diagnostics());
   if (!templates) return std::nullopt;
-  auto files = gen::generateGroup(session.workspace, group, group.dir, *templates, session.diags);
+  auto files = gen::generateGroup(ws, group, group.dir, *templates, ws.diagnostics());
   if (!files) return std::nullopt;
   for (const gen::GeneratedFile& f : *files) {
     std::string error;
     fs::create_directories((scratch / f.path).parent_path());
     if (!writeFileIfChanged(scratch / f.path, f.contents, error)) {
-      session.diags.report(Rule::GenerateWriteFailed,
-                           SourceLoc{session.sources.addPath((scratch / f.path).string()), 0, 0, 0},
-                           error);
+      ws.diagnostics().report(Rule::GenerateWriteFailed,
+                              SourceLoc{ws.sources().addPath((scratch / f.path).string()), 0, 0, 0},
+                              error);
       return std::nullopt;
     }
   }
@@ -64,4 +52,4 @@ std::vector<std::string> sharedCompileFlags() {
           "-I" + fs::absolute(SCC_EIGEN_INCLUDE_DIR).string()};
 }
 
-}  // namespace scc::tools
+}  // namespace scc::usercode

@@ -6,13 +6,14 @@
 
 #include "scc/clone/ClonePlan.h"
 #include "scc/clone/GroupCloner.h"
-#include "tools/Session.h"
+#include "scc/resolve/Workspace.h"
 
-namespace scc::tools {
+namespace scc::usercode {
 
-// Fills the contents of every Code and Copy file of the clones; problems are reported.
+// Fills the contents of every Code and Copy file of the clones; problems are reported in
+// `ws`'s diagnostics.
 // `threads`: how many C++ files are parsed at once.
-void fillCodeAndCopies(Session& session, const clone::ClonePlan& plan,
+void fillCodeAndCopies(const resolve::Workspace& ws, const clone::ClonePlan& plan,
                        std::vector<clone::ClonedGroup>& clones, unsigned threads);
 
-}  // namespace scc::tools
+}  // namespace scc::usercode
