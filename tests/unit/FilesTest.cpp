@@ -1,5 +1,8 @@
 // writeFileIfChanged (scc format, scc generate): what the user made of a file survives a rewrite.
+// replaceFile (under it, and scc deploy's descriptor): a symlink is replaced, never written
+// through.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -69,6 +72,38 @@ TEST_F(WriteFileTest, AnUnchangedFileIsNotTouchedAndNoTemporaryIsLeft) {
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_))
     ++files;
   EXPECT_EQ(files, 2) << "a temporary file was left behind";
+}
+
+TEST_F(WriteFileTest, ReplaceFileReplacesASymlinkInsteadOfWritingThroughIt) {
+  write(dir_ / "elsewhere", "theirs");
+  fs::create_symlink(dir_ / "elsewhere", dir_ / "app.xml");
+  std::string error;
+  ASSERT_TRUE(
+      replaceFile(dir_ / "app.xml", "ours", fs::perms::owner_read | fs::perms::owner_write, error))
+      << error;
+  EXPECT_FALSE(fs::is_symlink(dir_ / "app.xml"));
+  EXPECT_EQ(read(dir_ / "app.xml"), "ours");
+  EXPECT_EQ(read(dir_ / "elsewhere"), "theirs");
+  EXPECT_EQ(fs::status(dir_ / "app.xml").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write);
+}
+
+TEST_F(WriteFileTest, ANewFileGetsThePermissionsOfTheUmaskNotMkstempsPrivateOnes) {
+  mode_t old = ::umask(022);
+  std::string error;
+  bool ok = writeFileIfChanged(dir_ / "new.xml", "x", error);
+  ::umask(old);
+  ASSERT_TRUE(ok) << error;
+  EXPECT_EQ(fs::status(dir_ / "new.xml").permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                fs::perms::others_read)
+      << "a new file is made as any other (0666 less the umask), not mkstemp's 0600";
+}
+
+TEST_F(WriteFileTest, ReplaceFileInAFolderThatIsNotThereSaysSo) {
+  std::string error;
+  EXPECT_FALSE(replaceFile(dir_ / "no" / "app.xml", "x", std::nullopt, error));
+  EXPECT_NE(error.find("cannot write in"), std::string::npos) << error;
 }
 
 }  // namespace
