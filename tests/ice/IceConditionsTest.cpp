@@ -7,7 +7,7 @@
 #include <chrono>
 #include <thread>
 
-#include "scc/runtime/observers/ConditionHandler.h"
+#include "scc/runtime/observers/LocalConditionHandler.h"
 #include "scc/wire/IceConditions.h"
 #include "scc/wire/IceSetup.h"
 
@@ -61,7 +61,7 @@ class IceConditions : public ::testing::Test {
 
   std::shared_ptr<runtime::ObserverBase> observer;
   std::uint32_t force = 0;
-  runtime::ConditionHandler handler;
+  runtime::LocalConditionHandler handler;
   std::shared_ptr<Ice::Communicator> server, client;
   std::shared_ptr<Ice::ObjectAdapter> clientAdapter;
   std::unique_ptr<wire::RemoteConditionService> service;
@@ -96,9 +96,7 @@ TEST_F(IceConditions, AConditionFiresIntoTheInstallingProcessAndGoesWhenRemoved)
 
 TEST_F(IceConditions, ARefusedConditionSaysWhyInTheInstallingProcess) {
   std::string error;
-  EXPECT_EQ(service->install(
-                spec("NoSuchObserver.forces.x larger(1)"), owner, [] {}, error),
-            0U);
+  EXPECT_EQ(service->install(spec("NoSuchObserver.forces.x larger(1)"), owner, [] {}, error), 0U);
   EXPECT_NE(error.find("NoSuchObserver"), std::string::npos) << error;
   error.clear();
   EXPECT_EQ(service->install(
@@ -132,9 +130,7 @@ TEST(IceConditionsLookup, WithoutAHandlerInstallingFailsSayingWhy) {
   // No locator: the well-known object cannot be found.
   wire::RemoteConditionService service(client, adapter);
   std::string error;
-  EXPECT_EQ(service.install(
-                spec("ForceTorqueObserver.forces.x larger(1)"), {}, [] {}, error),
-            0U);
+  EXPECT_EQ(service.install(spec("ForceTorqueObserver.forces.x larger(1)"), {}, [] {}, error), 0U);
   EXPECT_NE(error.find("no process serves conditions"), std::string::npos) << error;
   client->destroy();
 }

@@ -23,6 +23,7 @@ ALLOWED = {
     "gen": BASE | {"model", "json", "io", "resolve"},
     "clone": BASE | {"model", "io", "resolve"},
     "tooling": BASE,
+    "usercode": BASE | {"model", "json", "io", "resolve", "gen", "clone", "tooling"},
     "runtime": BASE | {"model", "json"},
     "runtime/components": BASE | {"model", "json", "runtime"},
     "runtime/observers": BASE | {"model", "json", "runtime", "runtime/components"},
@@ -31,8 +32,8 @@ ALLOWED = {
     "launch": RUNTIME | {"io", "resolve", "check", "wire", "sim"},
     "testing": BASE | {"model", "json", "io", "resolve"},
     # The programs: every layer, and the Clang library only through its loader's interface.
-    "tools": RUNTIME | {"io", "resolve", "check", "gen", "clone", "tooling", "wire", "sim", "launch",
-                        "testing"},
+    "tools": RUNTIME | {"io", "resolve", "check", "gen", "clone", "tooling", "usercode", "wire", "sim",
+                        "launch", "testing"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"((?:scc/)?(?:[a-z_]+/)*)[A-Za-z0-9_.]+\.h"')
 
