@@ -5,7 +5,7 @@
 #include <iostream>
 #include <map>
 
-#include "scc/support/TempDir.h"
+#include "scc/support/TempFolder.h"
 #include "scc/usercode/CompileFlags.h"
 #include "scc/usercode/ToolingLoader.h"
 #include "tools/Commands.h"
@@ -77,8 +77,14 @@ int runLint(const LintOptions& options) {
                            "scc lint needs scc's Clang library, but " + error);
       break;
     }
-    TempDir scratch;
-    auto flags = usercode::groupCompileFlags(session.workspace, *g, scratch.path());
+    auto scratch = TempFolder::create(error);
+    if (!scratch) {
+      session.diags.report(
+          Rule::GenerateWriteFailed, SourceLoc{session.sources.addPath(g->file.string()), 0, 0, 0},
+          "scc lint parses the group's C++ with its generated headers, but " + error);
+      break;
+    }
+    auto flags = usercode::groupCompileFlags(session.workspace, *g, scratch->path());
     if (!flags) continue;
     job.compileArgs = *flags;
     tool->lint(job, session.sources, session.diags);

@@ -8,9 +8,9 @@
 #include <memory>
 #include <optional>
 
+#include "scc/support/TempFolder.h"
 #include "scc/testing/ChildProcess.h"
 #include "scc/testing/RunRecord.h"
-#include "scc/testing/TempFolder.h"
 #include "scc/testing/Verdict.h"
 
 namespace scc::testing {
@@ -118,7 +118,7 @@ class Runner {
   void start(std::size_t index) {
     const TestCase& test = tests_[index];
     std::string error;
-    auto folder = TempFolder::create(error);
+    auto folder = TempFolder::create(error, "scc-test");
     if (!folder) {
       summary_.error = error;
       return;

@@ -1,7 +1,9 @@
 #include "scc/usercode/CloneCode.h"
 
+#include <optional>
+
 #include "scc/support/Files.h"
-#include "scc/support/TempDir.h"
+#include "scc/support/TempFolder.h"
 #include "scc/usercode/CompileFlags.h"
 #include "scc/usercode/ToolingLoader.h"
 
@@ -81,7 +83,8 @@ void fillCodeAndCopies(const resolve::Workspace& ws, const clone::ClonePlan& pla
                        std::vector<clone::ClonedGroup>& clones, unsigned threads) {
   // All groups' code is rewritten in one go: one precompiled header, all threads busy.
   tooling::Tooling* tool = nullptr;
-  TempDir scratch;
+  std::string scratchError;
+  std::optional<TempFolder> scratch = TempFolder::create(scratchError);
   std::vector<tooling::RewriteJob> jobs;
   std::vector<std::vector<clone::OutputFile*>> codeOfJob;
   for (clone::ClonedGroup& c : clones) {
@@ -91,7 +94,13 @@ void fillCodeAndCopies(const resolve::Workspace& ws, const clone::ClonePlan& pla
       if (f.kind == clone::FileKind::Code) code.push_back(&f);
     }
     if (code.empty() || !loadedTooling(ws, c, code, tool)) continue;
-    if (auto job = jobFor(ws, plan, c, code, scratch.path())) {
+    if (!scratch) {
+      ws.diagnostics().report(Rule::CloneWriteFailed, fileLoc(ws, code.front()->source),
+                              "the C++ of group '" + c.planned->group->name +
+                                  "' is parsed with its generated headers, but " + scratchError);
+      continue;
+    }
+    if (auto job = jobFor(ws, plan, c, code, scratch->path())) {
       jobs.push_back(std::move(*job));
       codeOfJob.push_back(std::move(code));
     }
@@ -101,7 +110,7 @@ void fillCodeAndCopies(const resolve::Workspace& ws, const clone::ClonePlan& pla
   options.threads = threads;
   options.sharedHeaders = {kSharedHeader};
   options.sharedArgs = sharedCompileFlags();
-  options.scratchDir = scratch.path();
+  options.scratchDir = scratch->path();
   auto texts = tool->rewrite(jobs, options, ws.sources(), ws.diagnostics());
   for (const auto& code : codeOfJob) {
     for (clone::OutputFile* f : code) {

@@ -1,16 +1,18 @@
 #pragma once
-// A private folder for one test's run (its result, trace and output), made with mkdtemp(3)
-// (mode 0700, a fresh name) and removed with everything in it when the test is done.
+// A private temporary folder, made with mkdtemp(3) (mode 0700, a name no one can guess) and
+// removed with everything in it when the object goes: a test's run (scc test), the generated
+// headers clone and lint compile the user code with.
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
-namespace scc::testing {
+namespace scc {
 
 class TempFolder {
  public:
-  // In $TMPDIR, else /tmp. Nullopt and `error` set when it cannot be made.
-  static std::optional<TempFolder> create(std::string& error);
+  // <$TMPDIR, else /tmp>/<prefix>.XXXXXX. Nullopt and `error` set when it cannot be made.
+  static std::optional<TempFolder> create(std::string& error, std::string_view prefix = "scc");
   TempFolder(TempFolder&& other) noexcept : path_(std::move(other.path_)) { other.path_.clear(); }
   TempFolder& operator=(TempFolder&&) = delete;
   TempFolder(const TempFolder&) = delete;
@@ -24,4 +26,4 @@ class TempFolder {
   std::filesystem::path path_;
 };
 
-}  // namespace scc::testing
+}  // namespace scc
