@@ -17,6 +17,9 @@ Params encodeParams(const runtime::RemoteStates::Parameters& params);
 // Values that do not parse are left out and named in `error`.
 runtime::RemoteStates::Parameters decodeParams(const Params& params, std::string& error);
 
+// Ice.MessageSizeMax of `communicator` in bytes; 0 when there is no limit.
+std::size_t messageSizeLimit(const Ice::Communicator& communicator);
+
 // Ice refuses a message over Ice.MessageSizeMax on the receiving side by closing the
 // connection, which the sender cannot tell from a crash. So the sender checks first: the
 // reason to fail with when `params` (with room for the rest of the message) would be over the

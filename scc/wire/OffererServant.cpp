@@ -1,5 +1,7 @@
 #include "scc/wire/OffererServant.h"
 
+#include <algorithm>
+
 #include "scc/wire/IceValues.h"
 
 namespace scc::wire {
@@ -12,18 +14,24 @@ void OffererServant::enter(long long visit, std::string state, Params inputs,
                            std::shared_ptr<VisitCallbackPrx> callback,
                            const Ice::Current& current) {
   Ice::Connection* con = current.con.get();
+  // A caller that does not say where the end goes, or that reuses the id of a visit it still
+  // runs, is refused: its call fails, and nothing it already runs is touched.
+  if (!callback) {
+    throw Ice::UnknownException(__FILE__, __LINE__,
+                                "enter of visit " + std::to_string(visit) + " without a callback");
+  }
   auto reply =
       callback->ice_fixed(current.con);  // bidirectional: back over the caller's connection
   {
     std::unique_lock lock(mutex_);
     resumed_.wait(lock, [this] { return !suspended_; });
-    auto [it, fresh] = callers_.try_emplace(con);
-    if (fresh) {
-      current.con->setCloseCallback(
-          [this](const std::shared_ptr<Ice::Connection>& c) { callerGone(c.get()); });
+    Caller& caller = callerOf(current);
+    if (caller.brokenEarly.erase(visit) != 0) return;
+    if (!caller.visits.try_emplace(visit, kStarting).second) {
+      throw Ice::UnknownException(
+          __FILE__, __LINE__,
+          "visit " + std::to_string(visit) + " is already running for this caller; entered again");
     }
-    if (it->second.brokenEarly.erase(visit) != 0) return;
-    it->second.visits[visit] = kStarting;
   }
   std::string error;
   runtime::RemoteStates::Parameters values = decodeParams(inputs, error);
@@ -73,7 +81,7 @@ void OffererServant::breakVisit(long long visit, const Ice::Current& current) {
   std::uint64_t handle = kStarting;
   {
     std::lock_guard lock(mutex_);
-    Caller& c = callers_[current.con.get()];
+    Caller& c = callerOf(current);
     auto v = c.visits.find(visit);
     if (v == c.visits.end() || v->second == kStarting) {
       // Not started yet (or starting): enter() sees this and breaks it itself. A visit that
@@ -102,6 +110,27 @@ bool OffererServant::sendEvent(long long visit, std::string event, Params params
   auto values = decodeParams(params, error);
   if (!error.empty()) return false;
   return runner_.post(handle, event, std::move(values));
+}
+
+OffererServant::Caller& OffererServant::callerOf(const Ice::Current& current) {
+  auto [it, fresh] = callers_.try_emplace(current.con.get());
+  if (fresh) {
+    current.con->setCloseCallback(
+        [this](const std::shared_ptr<Ice::Connection>& c) { callerGone(c.get()); });
+  }
+  return it->second;
+}
+
+Ice::ByteSeq OffererServant::echo(Ice::ByteSeq /*payload*/, int replyBytes,
+                                  const Ice::Current& current) {
+  const auto bytes = static_cast<std::size_t>(std::max(replyBytes, 0));
+  const std::size_t limit = messageSizeLimit(*current.adapter->getCommunicator());
+  if (limit != 0 && bytes > limit) {
+    throw Ice::MemoryLimitException(
+        __FILE__, __LINE__,
+        "echo: a reply of " + std::to_string(bytes) + " bytes is over Ice.MessageSizeMax");
+  }
+  return Ice::ByteSeq(bytes);
 }
 
 void OffererServant::callerGone(Ice::Connection* con) {

@@ -4,7 +4,6 @@
 // goes back to the caller's callback over the caller's own connection. Visits are kept per
 // connection: when a caller's connection closes (its process died) its visits are broken,
 // so their onBreak runs and nothing of them is left.
-#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <map>
@@ -34,9 +33,8 @@ class OffererServant : public RemoteStateOfferer {
   bool sendEvent(long long visit, std::string event, Params params,
                  const Ice::Current& current) override;
   void ping(const Ice::Current&) override {}
-  Ice::ByteSeq echo(Ice::ByteSeq /*payload*/, int replyBytes, const Ice::Current&) override {
-    return Ice::ByteSeq(static_cast<std::size_t>(std::max(replyBytes, 0)));
-  }
+  // Refuses a reply over Ice.MessageSizeMax before making it (Ice would refuse it only after).
+  Ice::ByteSeq echo(Ice::ByteSeq payload, int replyBytes, const Ice::Current& current) override;
 
   // While suspended (a component it needs is gone) entries wait until it resumes.
   void setSuspended(bool suspended);
@@ -48,6 +46,9 @@ class OffererServant : public RemoteStateOfferer {
     std::map<std::int64_t, std::uint64_t> visits;  // caller's id -> runner handle
     std::set<std::int64_t> brokenEarly;            // breakVisit overtook its enter
   };
+  // The caller of `current`, made on its first request (with the close callback that breaks
+  // its visits when it goes). Under mutex_.
+  Caller& callerOf(const Ice::Current& current);
   void callerGone(Ice::Connection* connection);
   void visitEnded(Ice::Connection* connection, long long visit);
 

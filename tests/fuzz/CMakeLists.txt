@@ -55,6 +55,10 @@ scc_warnings(scc_fuzz_core)
 # libstdc++ 12's own std::stable_sort calls the deprecated std::get_temporary_buffer; clang 19
 # reports that at the caller's instantiation, so the warning is about the header, not scc.
 target_compile_options(scc_fuzz_core PRIVATE -Wno-deprecated-declarations)
+# "Did you mean" compares the word with every candidate, character by character: tracing those
+# comparisons gives the fuzzer nothing to steer by and cost 5% of fuzz_read_validate's time.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/scc/support/Text.cpp PROPERTIES
+                            COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
 
 function(scc_fuzz_target name)
   add_executable(${name} ${name}.cpp SanitizerOptions.cpp)
@@ -91,3 +95,33 @@ target_sources(fuzz_ice_params PRIVATE ${fuzz_slice_cpp}
 target_include_directories(fuzz_ice_params SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(fuzz_ice_params PRIVATE ICE_CPP11_MAPPING)
 target_link_libraries(fuzz_ice_params PRIVATE Ice::Ice++11)
+
+# The offerer's bookkeeping of visits (fuzz_offerer): the servant (OffererServant.cpp) with a
+# runtime::VisitRunner over a group compiled by the launcher's program builder, so the runtime is
+# compiled here too, with coverage.
+set(fuzz_runtime_sources)
+get_target_property(dir scc_runtime SOURCE_DIR)
+get_target_property(srcs scc_runtime SOURCES)
+foreach(s IN LISTS srcs)
+  if(NOT IS_ABSOLUTE "${s}")
+    set(s "${dir}/${s}")
+  endif()
+  list(APPEND fuzz_runtime_sources "${s}")
+endforeach()
+add_library(scc_fuzz_runtime OBJECT ${fuzz_runtime_sources}
+                                    ${PROJECT_SOURCE_DIR}/scc/launch/ProgramBuilder.cpp
+                                    ${PROJECT_SOURCE_DIR}/scc/launch/WorkspaceLibrary.cpp)
+target_link_libraries(scc_fuzz_runtime PUBLIC scc_fuzz_core Eigen3::Eigen Threads::Threads
+                                              ${CMAKE_DL_LIBS})
+target_compile_definitions(scc_fuzz_runtime
+                           PRIVATE $<TARGET_PROPERTY:scc_runtime,COMPILE_DEFINITIONS>)
+target_compile_options(scc_fuzz_runtime PRIVATE -fsanitize=fuzzer-no-link ${fuzz_flags}
+                                                -Wno-deprecated-declarations)
+scc_warnings(scc_fuzz_runtime)
+scc_fuzz_target(fuzz_offerer)
+target_sources(fuzz_offerer PRIVATE ${fuzz_slice_cpp} ${PROJECT_SOURCE_DIR}/scc/wire/IceValues.cpp
+                                    ${PROJECT_SOURCE_DIR}/scc/wire/OffererServant.cpp)
+target_include_directories(fuzz_offerer SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(fuzz_offerer PRIVATE ICE_CPP11_MAPPING)
+# Both object libraries: an object library's objects are linked only where it is named.
+target_link_libraries(fuzz_offerer PRIVATE scc_fuzz_runtime scc_fuzz_core Ice::Ice++11)

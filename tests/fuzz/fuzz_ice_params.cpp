@@ -20,8 +20,8 @@
 // See crashes/ice_params/. readParams() refuses such a count before Ice sees it, so that the
 // fuzzer goes on to what lies behind it.
 //
-// The servant's bookkeeping of visits (OffererServant with a VisitRunner, per connection) is not
-// fuzzed here: it needs a running chart and Ice connections per input.
+// The servant's bookkeeping of visits (OffererServant with a VisitRunner, per connection) is
+// fuzz_offerer's.
 #include <Ice/Ice.h>
 
 #include <cstdint>

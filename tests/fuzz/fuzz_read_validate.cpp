@@ -15,19 +15,22 @@
 // a group, a sibling state and a parent state that uses it as a substate (a state file is read
 // on its own first, to name it and to fit the parent to its parameters), and the whole package
 // is validated, with the options (--profile, the checks of scc generate, the diagnostic
-// formats, scc format's check) picked by the input's last byte. Then properties that must
-// always hold are checked on what was read: a value the codec accepts reads back the same after
-// encoding, and the validator's fast path never accepts what the codec refuses; parsed
-// conditions are well-formed trees; the writers take every model the readers build; every
-// diagnostic points into its file; scc format's output is canonical and reads back.
+// formats, scc format's check) picked by the input's last byte and its size. Then properties
+// that must always hold are checked on what was read: a value the codec accepts reads back the
+// same after encoding, and the validator's fast path never accepts what the codec refuses;
+// parsed conditions are well-formed trees; the writers take every model the readers build;
+// every diagnostic points into its file; scc format's output is canonical and reads back.
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <libxml/xmlerror.h>
 
 #include "FuzzChecks.h"
 #include "FuzzDiagnostics.h"
@@ -246,11 +249,12 @@ void checkState(const scc::model::State& state) {
   (void)scc::io::writeState(state);
 }
 
-void checkModels(const scc::resolve::Workspace& ws) {
+// `fixed`: the state files that are the same for every input (Child.xml), not checked again.
+void checkModels(const scc::resolve::Workspace& ws, const std::set<std::string>& fixed) {
   for (const auto& group : ws.groups()) {
     (void)scc::io::writeGroup(*group);
     for (const scc::model::StateEntry& e : group->states) {
-      if (e.state) checkState(*e.state);
+      if (e.state && !fixed.contains(e.filename)) checkState(*e.state);
     }
   }
   (void)scc::io::writeProfiles(ws.profiles());
@@ -294,17 +298,26 @@ struct Section {
   std::string_view contents;
 };
 
+// A file of the package; `fromInput` if its contents are (part of) the input, not one of the
+// fixed or fitted files around it.
+struct PackageFile {
+  fs::path path;
+  std::string contents;
+  bool fromInput = false;
+};
+
 // The files as a package; `variant` picks the options, as scc validate --profile and scc
-// generate would use them, and the diagnostic formats printed (JSON on half the inputs, SARIF
-// on one in eight).
-void validatePackage(const std::vector<std::pair<fs::path, std::string>>& files, unsigned variant) {
+// generate would use them, and the diagnostic formats printed (JSON on one input in 16, SARIF on
+// one in 256: printing and parsing them back costs more than the rest of an input, and their
+// printers meet every kind of diagnostic all the same).
+void validatePackage(const std::vector<PackageFile>& files, unsigned variant) {
   scc::SourceManager sources;
   scc::DiagnosticEngine diags(sources);
   scc::resolve::Workspace ws(sources, diags);
   // One thread: the fuzzer runs on one core, and a run must not depend on scheduling.
   ws.setLoadThreads(1);
-  for (const auto& [path, contents] : files)
-    ws.addMemoryFile(path, contents);
+  for (const PackageFile& f : files)
+    ws.addMemoryFile(f.path, f.contents);
   ws.load();
   std::vector<const scc::model::Group*> groups;
   for (const auto& g : ws.groups())
@@ -325,14 +338,19 @@ void validatePackage(const std::vector<std::pair<fs::path, std::string>>& files,
   }
   options.generatedCodeOnly = (variant & 4U) != 0;
   scc::check::validate(ws, groups, options);
-  checkModels(ws);
+  std::set<std::string> fixed;
+  for (const PackageFile& f : files) {
+    if (!f.fromInput && f.contents == kChild) fixed.insert(f.path.filename().string());
+  }
+  checkModels(ws, fixed);
   scc::fuzz::checkLocations(diags);
-  scc::fuzz::printAll(diags, (variant & 8U) != 0, (variant & 0x38U) == 0x38U);
-  // Writing each file canonically reads it twice more: on a quarter of the inputs (and every
-  // seed ending in a line break).
-  if ((variant & 0x30U) == 0) {
-    for (const auto& [path, contents] : files)
-      checkCanonical(contents, path.filename().string());
+  scc::fuzz::printAll(diags, (variant & 0x78U) == 0x78U, (variant & 0x7F8U) == 0xF8U);
+  // Writing a file canonically reads it twice more: on a quarter of the inputs, and only the
+  // files that come from the input (the fixed ones are the same every time).
+  if ((variant & 0x60U) == 0) {
+    for (const PackageFile& f : files) {
+      if (f.fromInput) checkCanonical(f.contents, f.path.filename().string());
+    }
   }
   // SCC_FUZZ_PRINT=1 shows what scc validate would print, to see what an input reaches.
   static const bool show = std::getenv("SCC_FUZZ_PRINT") != nullptr;
@@ -356,6 +374,29 @@ std::vector<Section> splitBundle(std::string_view data) {
   return out;
 }
 
+// The options of an input: from its last byte and its size. Not from the last byte alone: most
+// inputs end in a line break, and would all be validated with the same options.
+// Bits 0-7: the last byte mixed with the size; bits 8-10: the size modulo 8.
+unsigned optionsOf(std::string_view data) {
+  if (data.empty()) return 0;
+  auto size = static_cast<unsigned>(data.size());
+  return ((static_cast<unsigned char>(data.back()) ^ (size * 37U)) & 0xFFU) | ((size & 7U) << 8);
+}
+
+// libxml2 keeps what it last parsed until the next parse: the per-thread parser context that
+// scc reuses (scc/io/internal/Xml.cpp) holds the input buffers, the version and encoding
+// strings and the error of the last document, and a global holds the last error. An input
+// would leave a different number of them behind than the one before it, which libFuzzer takes
+// for a leak and runs the input a second time (and then scans the heap). A fixed file parsed
+// last leaves the same behind after every input.
+void settleLibxml() {
+  scc::SourceManager sources;
+  scc::DiagnosticEngine diags(sources);
+  scc::model::ProfileTree tree;
+  (void)scc::io::readProfiles(sources.addFile("settle.xml", "<Profiles/>\n"), sources, diags, tree);
+  xmlResetLastError();
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t size) {
@@ -365,9 +406,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
     mode = data[0];
     data.remove_prefix(1);
   }
-  std::vector<std::pair<fs::path, std::string>> files;
-  auto add = [&](const fs::path& dir, const std::string& name, std::string_view contents) {
-    files.emplace_back(dir / name, std::string(contents));
+  std::vector<PackageFile> files;
+  auto add = [&](const fs::path& dir, const std::string& name, std::string_view contents,
+                 bool fromInput = false) {
+    files.push_back({dir / name, std::string(contents), fromInput});
   };
   switch (mode) {
     case 'S': {
@@ -377,7 +419,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
       std::string file =
           state && safeFileName(state->name + ".xml") ? state->name + ".xml" : "Fuzzed.xml";
       if (file == "Child.xml" || file == "Parent.xml") file = "Fuzzed.xml";
-      add(kGroupDir, file, data);
+      add(kGroupDir, file, data, true);
       add(kGroupDir, "Child.xml", kChild);
       add(kGroupDir, "Parent.xml", parentFile(state.get()));
       add(kGroupDir, "G.scgxml", groupFile({file, "Child.xml", "Parent.xml"}));
@@ -385,13 +427,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
       break;
     }
     case 'G':
-      add(kGroupDir, "G.scgxml", data);
+      add(kGroupDir, "G.scgxml", data, true);
       add(kGroupDir, "Child.xml", kChild);
       add(kGroupDir, "Parent.xml", parentFile(nullptr));
       add(kDataDir, "StatechartProfiles-P.xml", kProfiles);
       break;
     case 'P':
-      add(kDataDir, "StatechartProfiles-P.xml", data);
+      add(kDataDir, "StatechartProfiles-P.xml", data, true);
       add(kGroupDir, "Child.xml", kChild);
       add(kGroupDir, "Parent.xml", parentFile(nullptr));
       add(kGroupDir, "G.scgxml", groupFile({"Child.xml", "Parent.xml"}));
@@ -404,13 +446,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
         bool group = s.name.ends_with(".scgxml");
         hasGroup = hasGroup || group;
         if (!profiles && !group) states.push_back(s.name);
-        add(profiles ? kDataDir : kGroupDir, s.name, s.contents);
+        add(profiles ? kDataDir : kGroupDir, s.name, s.contents, true);
       }
       // State files alone still meet the group rules.
       if (!hasGroup) add(kGroupDir, "G.scgxml", groupFile(states));
       break;
     }
   }
-  validatePackage(files, data.empty() ? 0U : static_cast<unsigned char>(data.back()));
+  validatePackage(files, optionsOf(data));
+  settleLibxml();
   return 0;
 }

@@ -13,7 +13,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
 build=${1:?usage: smoke.sh BUILD_DIR [RUNS]}
 runs=${2:-2000}
-targets=(fuzz_read_validate fuzz_values fuzz_conditions fuzz_profiles fuzz_ice_params)
+targets=(fuzz_read_validate fuzz_values fuzz_conditions fuzz_profiles fuzz_ice_params fuzz_offerer)
 
 if ! command -v clang++-19 >/dev/null || ! command -v clang-19 >/dev/null; then
   echo "smoke.sh: clang 19 is not installed; skipped" >&2
@@ -61,6 +61,13 @@ for t in "${targets[@]}"; do
       cp "$crash" "$build/fuzz-smoke-crashes/"
       echo "smoke.sh: the input is kept as $build/fuzz-smoke-crashes/$(basename "$crash")" >&2
     done
+  fi
+  # What the fuzzers found once stays found: each reproducer of crashes/ must now pass.
+  repro=$here/crashes/${t#fuzz_}
+  if [[ -d "$repro" ]] && ! "$build/tests/fuzz/$t" "$repro"/* >"$scratch/$t.repro.log" 2>&1; then
+    status=1
+    echo "smoke.sh: $t fails on a reproducer of $repro; its output:" >&2
+    tail -n 60 "$scratch/$t.repro.log" >&2
   fi
 done
 exit $status

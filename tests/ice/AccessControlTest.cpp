@@ -4,13 +4,14 @@
 // anything, and the run goes on undisturbed (before the secret, re-registering an offerer
 // stalled a crash-recovery run). The test plays that user with a communicator that has no
 // secret, and the run's own user (reading the run's environment) as the control that the calls
-// work.
+// work. A process of the run's own user that breaks the protocol is refused, and the run goes on.
 #include <gmock/gmock.h>
 #include <signal.h>
 #include <sys/wait.h>
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "OfferersFixture.h"
@@ -60,76 +61,136 @@ bool refused(Call call) {
   return false;
 }
 
-TEST(IceAccessControl, WithoutTheRunsSecretNothingOfTheRunCanBeListedCalledOrReRegistered) {
-  ASSERT_EQ(unsetenv(wire::kRunSecretVariable), 0);  // this process is the other user
-  test::TempDir tmp;
-  const std::string log = tmp.file("run.log");
-  const std::string marker = tmp.file("hold");
-  const std::string group =
-      (test::iceData() / "source/IceTests/statecharts/IceMainGroup/IceMainGroup.scgxml").string();
-  pid_t run = test::spawnSccRun(
-      {"--no-default-package-path", "-P", test::iceData().string(), "--plugin", SCC_ICE_TEST_PLUGIN,
-       group, "HoldOrRecover", "-i", "marker=\"" + marker + "\""},
-      log);
-  ASSERT_GT(run, 0);
-  test::StopsAtEnd stop(run);
-  ASSERT_TRUE(test::eventually([&] { return std::filesystem::exists(marker + ".entered"); }, 20s))
-      << slurp(log);
+// scc run holding IceMainGroup's HoldOrRecover (a remote Hold in IceRemoteGroup's offerer),
+// and what another user sees of it (the locator on the offerer's command line) and what only
+// the run's user can read (the secret in the offerer's environment).
+class IceAccessControl : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(unsetenv(wire::kRunSecretVariable), 0);  // this process is the other user
+    const std::string group =
+        (test::iceData() / "source/IceTests/statecharts/IceMainGroup/IceMainGroup.scgxml").string();
+    run_ = test::spawnSccRun(
+        {"--no-default-package-path", "-P", test::iceData().string(), "--plugin",
+         SCC_ICE_TEST_PLUGIN, group, "HoldOrRecover", "-i", "marker=\"" + marker_ + "\""},
+        log_);
+    ASSERT_GT(run_, 0);
+    stop_.emplace(run_);
+    ASSERT_TRUE(
+        test::eventually([&] { return std::filesystem::exists(marker_ + ".entered"); }, 20s))
+        << slurp(log_);
 
-  // What everyone sees: the locator on the offerer's command line.
-  pid_t offerer = childOf(run);
-  ASSERT_GT(offerer, 0);
-  std::string locatorProxy;
-  for (const std::string& arg : procStrings(offerer, "cmdline")) {
-    if (arg.rfind("--Ice.Default.Locator=", 0) == 0) locatorProxy = arg.substr(22);
+    pid_t offerer = childOf(run_);
+    ASSERT_GT(offerer, 0);
+    std::string locatorProxy;
+    for (const std::string& arg : procStrings(offerer, "cmdline")) {
+      if (arg.rfind("--Ice.Default.Locator=", 0) == 0) locatorProxy = arg.substr(22);
+    }
+    ASSERT_FALSE(locatorProxy.empty()) << "no locator on the offerer's command line";
+    // /proc shows scc run's own environment as it was exec'd, before it made the secret.
+    for (const std::string& var : procStrings(offerer, "environ")) {
+      if (var.rfind(std::string(wire::kRunSecretVariable) + "=", 0) == 0)
+        secret_ = var.substr(std::string(wire::kRunSecretVariable).size() + 1);
+    }
+    ASSERT_EQ(secret_.size(), 64U) << "the offerer has no secret of 32 random bytes";
+    withSecret_ = {{wire::kRunSecretContextKey, secret_}};
+    locator_ = Ice::uncheckedCast<Ice::LocatorPrx>(ice_->stringToProxy(locatorProxy));
+    auto found = locator_->findAdapterById(adapter_, withSecret_);
+    ASSERT_NE(found, nullptr);
+    offerer_ = Ice::uncheckedCast<wire::RemoteStateOffererPrx>(
+        ice_->stringToProxy(adapter_)->ice_endpoints(found->ice_getEndpoints()));
   }
-  ASSERT_FALSE(locatorProxy.empty()) << "no locator on the offerer's command line";
-  // What only the run's user sees: the secret in the environment of the processes it started
-  // (/proc shows scc run's own environment as it was exec'd, before it made the secret).
-  std::string secret;
-  for (const std::string& var : procStrings(offerer, "environ")) {
-    if (var.rfind(std::string(wire::kRunSecretVariable) + "=", 0) == 0)
-      secret = var.substr(std::string(wire::kRunSecretVariable).size() + 1);
-  }
-  ASSERT_EQ(secret.size(), 64U) << "the offerer has no secret of 32 random bytes";
-
-  Ice::CommunicatorHolder ice(Ice::initialize());
-  auto locator = Ice::uncheckedCast<Ice::LocatorPrx>(ice->stringToProxy(locatorProxy));
-  auto registry = Ice::uncheckedCast<Ice::LocatorRegistryPrx>(
-      ice->stringToProxy("SccLocator/Registry")->ice_endpoints(locator->ice_getEndpoints()));
-  auto objects = Ice::uncheckedCast<wire::ObjectRegistryPrx>(
-      ice->stringToProxy("SccLocator/Objects")->ice_endpoints(locator->ice_getEndpoints()));
-  const std::string adapter = wire::offererName("IceRemoteGroup");
-  const Ice::Context withSecret{{wire::kRunSecretContextKey, secret}};
-
-  // The control: with the secret the locator answers with the offerer's endpoints.
-  auto found = locator->findAdapterById(adapter, withSecret);
-  ASSERT_NE(found, nullptr);
-  auto offererPrx = Ice::uncheckedCast<wire::RemoteStateOffererPrx>(
-      ice->stringToProxy(adapter)->ice_endpoints(found->ice_getEndpoints()));
-  EXPECT_NO_THROW(offererPrx->ping(withSecret));
-
-  // Without it: nothing there, whatever is asked.
-  EXPECT_TRUE(refused([&] { locator->ice_ping(); }));
-  EXPECT_TRUE(refused([&] { locator->findAdapterById(adapter); }));
-  EXPECT_TRUE(refused([&] { locator->getRegistry(); }));
-  EXPECT_TRUE(refused([&] { registry->setAdapterDirectProxy(adapter, nullptr); }));
-  EXPECT_TRUE(refused([&] { objects->removeObject(Ice::stringToIdentity(adapter)); }));
-  EXPECT_TRUE(refused([&] { offererPrx->ping(); }));
-  EXPECT_TRUE(refused([&] { offererPrx->breakVisit(1); }));
-  // One character changed (a secret may itself start with '0').
-  const std::string wrong = (secret[0] == '0' ? "1" : "0") + secret.substr(1);
-  EXPECT_TRUE(refused([&] { offererPrx->ping({{wire::kRunSecretContextKey, wrong}}); }))
-      << "a wrong secret is no secret";
 
   // The run was not disturbed: the offerer is still registered, and a stop breaks Hold there.
-  EXPECT_NE(locator->findAdapterById(adapter, withSecret), nullptr);
-  ASSERT_EQ(kill(run, SIGINT), 0);
-  int status = 0;
-  ASSERT_TRUE(test::eventually([&] { return waitpid(run, &status, WNOHANG) == run; }, 20s))
-      << slurp(log);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 3) << slurp(log);
-  EXPECT_TRUE(std::filesystem::exists(marker + ".broken")) << "Hold's onBreak did not run";
+  void expectUndisturbed() {
+    EXPECT_NE(locator_->findAdapterById(adapter_, withSecret_), nullptr);
+    ASSERT_EQ(kill(run_, SIGINT), 0);
+    int status = 0;
+    ASSERT_TRUE(test::eventually([&] { return waitpid(run_, &status, WNOHANG) == run_; }, 20s))
+        << slurp(log_);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 3) << slurp(log_);
+    EXPECT_TRUE(std::filesystem::exists(marker_ + ".broken")) << "Hold's onBreak did not run";
+  }
+
+  test::TempDir tmp_;
+  const std::string log_ = tmp_.file("run.log");
+  const std::string marker_ = tmp_.file("hold");
+  const std::string adapter_ = wire::offererName("IceRemoteGroup");
+  pid_t run_ = -1;
+  std::optional<test::StopsAtEnd> stop_;
+  std::string secret_;
+  Ice::Context withSecret_;
+  Ice::CommunicatorHolder ice_{Ice::initialize()};
+  std::shared_ptr<Ice::LocatorPrx> locator_;
+  std::shared_ptr<wire::RemoteStateOffererPrx> offerer_;
+};
+
+TEST_F(IceAccessControl, WithoutTheRunsSecretNothingOfTheRunCanBeListedCalledOrReRegistered) {
+  auto registry = Ice::uncheckedCast<Ice::LocatorRegistryPrx>(
+      ice_->stringToProxy("SccLocator/Registry")->ice_endpoints(locator_->ice_getEndpoints()));
+  auto objects = Ice::uncheckedCast<wire::ObjectRegistryPrx>(
+      ice_->stringToProxy("SccLocator/Objects")->ice_endpoints(locator_->ice_getEndpoints()));
+  // The control: with the secret the offerer answers.
+  EXPECT_NO_THROW(offerer_->ping(withSecret_));
+
+  // Without it: nothing there, whatever is asked.
+  EXPECT_TRUE(refused([&] { locator_->ice_ping(); }));
+  EXPECT_TRUE(refused([&] { locator_->findAdapterById(adapter_); }));
+  EXPECT_TRUE(refused([&] { locator_->getRegistry(); }));
+  EXPECT_TRUE(refused([&] { registry->setAdapterDirectProxy(adapter_, nullptr); }));
+  EXPECT_TRUE(refused([&] { objects->removeObject(Ice::stringToIdentity(adapter_)); }));
+  EXPECT_TRUE(refused([&] { offerer_->ping(); }));
+  EXPECT_TRUE(refused([&] { offerer_->breakVisit(1); }));
+  // One character changed (a secret may itself start with '0').
+  const std::string wrong = (secret_[0] == '0' ? "1" : "0") + secret_.substr(1);
+  EXPECT_TRUE(refused([&] { offerer_->ping({{wire::kRunSecretContextKey, wrong}}); }))
+      << "a wrong secret is no secret";
+  expectUndisturbed();
+}
+
+// Records the ends of the visits this test enters itself.
+class Ends : public wire::VisitCallback {
+ public:
+  void finished(long long /*visit*/, std::string /*event*/, wire::Params /*outputs*/,
+                std::string /*reason*/, const Ice::Current& /*current*/) override {}
+};
+
+// A caller with the secret that breaks the protocol (found by tests/fuzz/fuzz_offerer): each
+// request is refused, and the offerer serves on.
+TEST_F(IceAccessControl, ACallerThatBreaksTheProtocolIsRefusedAndTheOffererServesOn) {
+  auto callbacks = ice_->createObjectAdapter("");
+  auto ends =
+      Ice::uncheckedCast<wire::VisitCallbackPrx>(callbacks->addWithUUID(std::make_shared<Ends>()));
+  callbacks->activate();
+  auto hold = [&](const std::string& marker) {
+    return wire::Params{{"marker", "string", "\"" + marker + "\""}};
+  };
+
+  // An enter without a callback (it crashed the offerer).
+  EXPECT_THROW(offerer_->enter(1, "Hold", hold(tmp_.file("a")), nullptr, withSecret_),
+               Ice::UnknownException);
+  // An echo reply over Ice.MessageSizeMax (256 MiB) is refused before it is made.
+  EXPECT_THROW(offerer_->echo({}, 300 << 20, withSecret_), Ice::UnknownLocalException);
+  EXPECT_EQ(offerer_->echo({}, 1000, withSecret_).size(), 1000U);
+
+  // A caller whose first request is a break (its close used not to break its visits), that
+  // then enters visit 6 twice (the second entry lost the first).
+  auto caller = offerer_->ice_connectionId("breaks-first");
+  caller->ice_getConnection()->setAdapter(callbacks);
+  caller->breakVisit(5, withSecret_);
+  const std::string first = tmp_.file("first");
+  const std::string second = tmp_.file("second");
+  caller->enter(6, "Hold", hold(first), ends, withSecret_);
+  ASSERT_TRUE(test::eventually([&] { return std::filesystem::exists(first + ".entered"); }, 20s))
+      << slurp(log_);
+  EXPECT_THROW(caller->enter(6, "Hold", hold(second), ends, withSecret_), Ice::UnknownException);
+  // The caller goes away: its visit is broken.
+  caller->ice_getConnection()->close(Ice::ConnectionClose::Forcefully);
+  EXPECT_TRUE(test::eventually([&] { return std::filesystem::exists(first + ".broken"); }, 20s))
+      << "the visit of a caller that went away was not broken";
+  EXPECT_FALSE(std::filesystem::exists(second + ".entered")) << "a second visit 6 was entered";
+  EXPECT_NO_THROW(offerer_->ping(withSecret_));
+  expectUndisturbed();
 }
 
 }  // namespace
