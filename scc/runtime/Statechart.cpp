@@ -514,7 +514,8 @@ void Statechart::enter(Instance& i, std::string& error, bool inputsProven) {
   }
   i.activeChild = kNone;
   i.userEntered = false;
-  if (trace_ != nullptr) i.enteredAt = std::chrono::steady_clock::now();  // for state durations
+  // For the durations in the trace file (a tap alone does without: a clock read per state).
+  if (trace_ != nullptr && trace_->timesStates()) i.enteredAt = std::chrono::steady_clock::now();
   i.generation.store(g, std::memory_order_release);
   i.active.store(true, std::memory_order_release);
   if (trace_ != nullptr) trace_->stateEntered(i);
@@ -671,14 +672,14 @@ void Statechart::leave(Instance& i, bool broken) {
   }
   i.active.store(false, std::memory_order_release);  // run() sees isRunningTaskStopped()
   if (i.spec.plainLeaf && remote_ == nullptr) {      // no phases to run, no conditions to remove
-    if (trace_ != nullptr) trace_->stateLeft(i, broken, millisSince(i.enteredAt));
+    if (trace_ != nullptr) trace_->stateLeft(i, broken);
     return;
   }
   if (i.remote.load(std::memory_order_relaxed)) {
     // A remote visit that has not reported yet is broken there (its onBreak runs remotely).
     if (!i.remoteDone.load(std::memory_order_relaxed)) i.remoteVia->breakVisit(i.remoteHandle);
     i.remote.store(false, std::memory_order_relaxed);
-    if (trace_ != nullptr) trace_->stateLeft(i, broken, millisSince(i.enteredAt));
+    if (trace_ != nullptr) trace_->stateLeft(i, broken);
     return;
   }
   if (i.spec.hasRun) {
@@ -704,7 +705,7 @@ void Statechart::leave(Instance& i, bool broken) {
         trace_->note(broken ? "onBreak.exception" : "onExit.exception", i.path, "unknown");
     }
   }
-  if (trace_ != nullptr) trace_->stateLeft(i, broken, millisSince(i.enteredAt));
+  if (trace_ != nullptr) trace_->stateLeft(i, broken);
 }
 
 void Statechart::checkInputs(Instance& i, std::string& error) const {
