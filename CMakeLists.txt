@@ -48,6 +48,8 @@ add_subdirectory(scc/wire)
 if(SCC_WITH_SIM)
   add_subdirectory(scc/sim)
 endif()
+# The live view of a run and the replay of a trace (cpp-httplib).
+add_subdirectory(scc/monitor)
 add_subdirectory(scc/launch)
 add_subdirectory(tools)
 

@@ -19,6 +19,8 @@ demo=(
   libmimalloc-dev
   # distribution: the Ice runtime and slice2cpp (scc/wire; scc run's offerers)
   libzeroc-ice-dev zeroc-ice-compilers
+  # the web server of scc run --monitor and scc monitor (scc/monitor)
+  libcpp-httplib-dev
 )
 full=(
   # Clang libtooling (scc clone / scc lint; LLVM's CMake package needs zstd), clang 19 and its
@@ -29,6 +31,10 @@ full=(
   # with network namespaces (tests/ice/scripts/icegrid-netns.sh, tests/cli/deploy), xmllint
   # (scc test's JUnit reports against tests/cli/test/junit.xsd; the validate baseline of bench/)
   libgtest-dev libgmock-dev python3 zeroc-icegrid zeroc-ice-utils iproute2 libxml2-utils
+  # scc dot --svg (Graphviz's dot and neato) and its tests (tests/cli/dot)
+  graphviz
+  # the monitor's page in a headless browser (tests/monitor/browser: playwright-core from npm)
+  chromium
   # benchmarks (bench/): Google Benchmark, Boost.Statechart as the runtime's baseline, hyperfine
   # and /usr/bin/time for whole processes
   libbenchmark-dev libboost-dev hyperfine time
@@ -36,6 +42,9 @@ full=(
 
 packages=("${demo[@]}")
 [[ "${1:-}" == --demo ]] || packages+=("${full[@]}")
+# node and npm for the browser test, from Debian unless a node with its npm is installed already
+# (NodeSource's nodejs bundles npm, and Debian's npm package conflicts with it).
+if [[ "${1:-}" != --demo ]] && ! command -v npm >/dev/null; then packages+=(nodejs npm); fi
 
 missing=()
 for p in "${packages[@]}"; do

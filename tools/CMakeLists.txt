@@ -3,8 +3,9 @@ find_package(CLI11 CONFIG REQUIRED)
 # The programs scc and scc-offerer: option parsing and printing; the work is in the layers
 # (ARCHITECTURE.md), the launching of a run in scc/launch.
 add_library(scc_cli_commands STATIC Session.cpp ValidateCommand.cpp FormatCommand.cpp RunCommand.cpp
-                                    GenerateCommand.cpp DeployCommand.cpp TestCommand.cpp)
-target_link_libraries(scc_cli_commands PUBLIC scc_check scc_gen scc_launch scc_testing)
+                                    GenerateCommand.cpp DeployCommand.cpp TestCommand.cpp
+                                    DotCommand.cpp MonitorCommand.cpp)
+target_link_libraries(scc_cli_commands PUBLIC scc_check scc_gen scc_launch scc_testing scc_dot)
 target_compile_definitions(scc_cli_commands PRIVATE SCC_VERSION="${PROJECT_VERSION}")
 scc_warnings(scc_cli_commands)
 # scc clone and scc lint; the Clang library they use is loaded at run time (scc/usercode).

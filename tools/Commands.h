@@ -110,4 +110,28 @@ struct TestOptions {
 };
 int runTest(const TestOptions& options);
 
+// scc dot (DotCommand.cpp): Graphviz DOT of one state of a group, and its SVG.
+struct DotOptions {
+  PackagePathOptions paths;
+  DiagnosticOptions diagnostics;
+  std::optional<std::string> output;  // -o FILE (default: standard output, unless --svg)
+  std::optional<std::string> svg;     // --svg FILE: rendered with Graphviz
+  bool params = false;                // mappings on edges, parameters in the states' labels
+  std::optional<std::string> layout;  // editor | graphviz (default: editor where complete)
+  std::string groupFile;
+  std::optional<std::string> state;  // default: the group's first public state
+};
+int runDot(const DotOptions& options);
+
+// scc monitor (MonitorCommand.cpp): the monitor's page replaying a run's trace.
+struct MonitorOptions {
+  PackagePathOptions paths;
+  DiagnosticOptions diagnostics;
+  std::string listen = "127.0.0.1:0";  // --listen [HOST:]PORT
+  std::string trace;                   // TRACE.jsonl (scc run --trace)
+  std::string groupFile;
+  std::optional<std::string> state;  // default: the trace's top state
+};
+int runMonitor(const MonitorOptions& options);
+
 }  // namespace scc::tools

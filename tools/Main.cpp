@@ -87,6 +87,12 @@ CLI::App* addRun(CLI::App& scc, RunOptions& o) {
       ->type_name("FILE.jsonl");
   cmd->add_option("--result", o.result, "Write the end state, outputs and duration as JSON")
       ->type_name("FILE.json");
+  cmd->add_option("--monitor", o.monitor,
+                  "Serve a live view of the run (active states, transitions, values, events) at "
+                  "http://HOST:PORT/; HOST is 127.0.0.1 unless given, PORT 0 picks a free one")
+      ->type_name("[HOST:]PORT");
+  cmd->add_flag("--monitor-wait", o.monitorWait,
+                "With --monitor, start the chart only once a page shows it (at most 60 s)");
   cmd->add_option("--timeout-ms", o.timeoutMs,
                   "Stop the run (onBreak) after N milliseconds; exit 3")
       ->type_name("N")
@@ -304,6 +310,53 @@ CLI::App* addTest(CLI::App& scc, TestOptions& o) {
   return cmd;
 }
 
+CLI::App* addMonitor(CLI::App& scc, MonitorOptions& o) {
+  CLI::App* cmd = scc.add_subcommand(
+      "monitor", "Replay a run's trace (scc run --trace) in the monitor's page, at any speed");
+  cmd->footer(
+      "Example: scc monitor run.jsonl CounterLoopGroup.scgxml\nthen open the URL it prints. "
+      "See scc-monitor(1).");
+  addPackagePath(*cmd, o.paths);
+  addDiagnostics(*cmd, o.diagnostics, false);
+  cmd->add_option("--listen", o.listen,
+                  "Serve the page at http://HOST:PORT/ (HOST 127.0.0.1 unless given; PORT 0 "
+                  "picks a free one)")
+      ->capture_default_str()
+      ->type_name("[HOST:]PORT");
+  cmd->add_option("TRACE", o.trace, "The trace (JSON lines) of scc run --trace")->required();
+  cmd->add_option("GROUPFILE", o.groupFile, "The group file (*.scgxml) of the run")->required();
+  cmd->add_option("STATE", o.state, "The run's top state (default: the trace's)");
+  return cmd;
+}
+
+CLI::App* addDot(CLI::App& scc, DotOptions& o) {
+  CLI::App* cmd = scc.add_subcommand(
+      "dot",
+      "Write a picture of a state as Graphviz DOT (nested states, events, mappings), or SVG");
+  cmd->footer(
+      "Example: scc dot --svg CountTo.svg CounterLoopGroup.scgxml CountTo\nwith the editor's "
+      "layout where every substate has one (neato -n), else Graphviz's (dot). See scc-dot(1).");
+  addPackagePath(*cmd, o.paths);
+  addDiagnostics(*cmd, o.diagnostics, true);
+  cmd->add_option("-o,--output", o.output,
+                  "Write the DOT here (default: standard output, unless --svg is given)")
+      ->type_name("FILE");
+  cmd->add_option("--svg", o.svg,
+                  "Render the picture to this SVG file with Graphviz (dot, or neato -n for the "
+                  "editor's layout)")
+      ->type_name("FILE");
+  cmd->add_flag("--params", o.params,
+                "Show the parameter mappings on the edges and the states' inputs and outputs");
+  cmd->add_option("--layout", o.layout,
+                  "editor: the positions saved by the ArmarX editor (the default when every "
+                  "substate has them); graphviz: let dot lay it out")
+      ->check(CLI::IsMember({"editor", "graphviz"}))
+      ->type_name("LAYOUT");
+  cmd->add_option("GROUPFILE", o.groupFile, "The group file (*.scgxml)")->required();
+  cmd->add_option("STATE", o.state, "The state to draw (default: the group's first public state)");
+  return cmd;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -316,7 +369,7 @@ int main(int argc, char** argv) {
   mi_option_disable(mi_option_allow_decommit);     // a short-lived process: keep what it freed
 #endif
   CLI::App app{
-      "scc - a toolchain for ArmarX statecharts: validate, generate, clone, run and test "
+      "scc - a toolchain for ArmarX statecharts: validate, generate, clone, run, test and draw "
       "statechart groups.\n"
       "See scc(1) and scc-<command>(1).",
       "scc"};
@@ -332,6 +385,8 @@ int main(int argc, char** argv) {
   CloneOptions clone;
   LintOptions lint;
   TestOptions test;
+  DotOptions dot;
+  MonitorOptions monitor;
   CLI::App* cmdValidate = addValidate(app, validate);
   CLI::App* cmdRun = addRun(app, run);
   CLI::App* cmdDeploy = addDeploy(app, deploy);
@@ -340,6 +395,8 @@ int main(int argc, char** argv) {
   CLI::App* cmdClone = addClone(app, clone);
   CLI::App* cmdLint = addLint(app, lint);
   CLI::App* cmdTest = addTest(app, test);
+  CLI::App* cmdDot = addDot(app, dot);
+  CLI::App* cmdMonitor = addMonitor(app, monitor);
 
   // Compilers spell it -Werror; CLI11 only knows one-dash options of one letter.
   std::vector<std::string> args;
@@ -369,6 +426,8 @@ int main(int argc, char** argv) {
     if (cmdClone->parsed()) return runClone(clone);
     if (cmdLint->parsed()) return runLint(lint);
     if (cmdTest->parsed()) return runTest(test);
+    if (cmdDot->parsed()) return runDot(dot);
+    if (cmdMonitor->parsed()) return runMonitor(monitor);
   } catch (const std::exception& e) {
     std::cerr << "scc: internal error: " << e.what() << '\n';
     return kExitInternal;

@@ -15,6 +15,7 @@
 
 #include "scc/json/ValueCodec.h"
 #include "scc/launch/DistributedRun.h"
+#include "scc/launch/MonitorRun.h"
 #include "scc/launch/RunSignals.h"
 #include "scc/launch/SimRun.h"
 #include "scc/launch/TopGroup.h"
@@ -230,6 +231,33 @@ std::optional<std::string> simOfferersError(const RunOptions& options, launch::S
   return std::nullopt;
 }
 
+// --monitor: the live view, on the address given (127.0.0.1 unless it names a host).
+std::unique_ptr<launch::MonitorRun> startMonitor(const RunOptions& options,
+                                                 const resolve::Workspace& ws,
+                                                 const model::Group& group, std::string& error) {
+  auto where = launch::parseListenAddress(*options.monitor, error);
+  if (!where) {
+    error = "--monitor " + error;
+    return nullptr;
+  }
+  const model::StateEntry* entry = group.findStateByName(options.state);
+  if (entry == nullptr || !entry->state) {
+    error = "--monitor: no state '" + options.state + "' in group '" + group.name + "'";
+    return nullptr;
+  }
+  auto monitor = launch::MonitorRun::start(ws, group, *entry->state, *where, error);
+  if (!monitor) {
+    error = "--monitor: " + error;
+    return nullptr;
+  }
+  if (!launch::isLoopback(where->host)) {
+    std::cerr << "scc run: the monitor listens on " << where->host
+              << ", not only on this machine: anyone who reaches it sees the run's values\n";
+  }
+  std::cerr << "scc run: monitor at " << monitor->url() << '\n';
+  return monitor;
+}
+
 }  // namespace
 
 int runRun(const RunOptions& options) {
@@ -274,6 +302,13 @@ int runRun(const RunOptions& options) {
     trace = std::make_unique<runtime::Trace>(*options.trace, program);
     if (!trace->ok()) return usageError("cannot write the trace to '" + *options.trace + "'");
   }
+  std::unique_ptr<launch::MonitorRun> monitor;
+  if (options.monitor) {
+    monitor = startMonitor(options, session.workspace, *top.group, error);
+    if (!monitor) return usageError(error);
+    if (!trace) trace = std::make_unique<runtime::Trace>(program);
+    trace->setTap(&monitor->tap());
+  }
 
   // A simulated robot's components live in this process, so its groups do too (SimRun.h).
   std::unique_ptr<launch::SimRun> sim = launch::SimRun::start(options, error);
@@ -304,6 +339,11 @@ int runRun(const RunOptions& options) {
   chart.setTrace(trace.get());
   chart.setStateLibrary(&library);
   if (distributed) chart.setRemoteStates(&distributed->remoteStates());
+  if (monitor && options.monitorWait) {
+    signals.phase("waiting for a page at " + monitor->url());
+    if (!monitor->waitForPage(std::chrono::seconds(60)))
+      std::cerr << "scc run: no page came to " << monitor->url() << " in 60 s; the chart starts\n";
+  }
   // The timeout runs on the same thread as the signals, from before the start: a chart that
   // loops from onEnter may never return from start() on this thread.
   std::optional<std::chrono::steady_clock::time_point> deadline;
@@ -312,6 +352,7 @@ int runRun(const RunOptions& options) {
   chart.start(inputs);
   RunResult result = chart.wait();
   signals.release();
+  if (monitor) monitor->finish(result);
   if (distributed) distributed->stop();  // no offerer outlives the run
   if (sim) sim->stop();  // the robot's final state is the one at the end of the chart
 

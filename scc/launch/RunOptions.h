@@ -35,6 +35,10 @@ struct RunOptions {
   std::optional<std::string> iceConfig;  // --ice-config FILE
   // How long the top state's group waits for its components (its Proxies) over Ice.
   int componentTimeoutMs = 20000;
+  // --monitor [HOST:]PORT: the live view (MonitorRun.h); --monitor-wait: start the chart only
+  // once a page reads it (at most 60 s).
+  std::optional<std::string> monitor;
+  bool monitorWait = false;
   std::string groupFile;
   std::string state;
 };

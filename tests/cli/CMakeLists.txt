@@ -32,6 +32,13 @@ add_test(NAME cli.run.pre-chart-signals
                  ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(cli.run.pre-chart-signals PROPERTIES LABELS cli TIMEOUT 120)
 
+# scc dot's DOT of every example state through Graphviz (dot, neato -n), and --svg's file;
+# skipped where Graphviz is not installed.
+add_test(NAME cli.dot.render-examples
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dot/scripts/render-examples.py $<TARGET_FILE:scc>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.dot.render-examples PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # Every rule of Rules.def has a man page entry and a golden test.
 add_test(NAME cli.rule-catalogue COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/rule-catalogue.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.rule-catalogue PROPERTIES LABELS cli TIMEOUT 60)

@@ -29,11 +29,13 @@ ALLOWED = {
     "runtime/observers": BASE | {"model", "json", "runtime", "runtime/components"},
     "wire": RUNTIME,
     "sim": RUNTIME,
-    "launch": RUNTIME | {"io", "resolve", "check", "wire", "sim"},
+    "launch": RUNTIME | {"io", "resolve", "check", "wire", "sim", "monitor"},
     "testing": BASE | {"model", "json", "io", "resolve"},
+    "dot": BASE | {"model", "json", "io", "resolve"},
+    "monitor": RUNTIME | {"io", "resolve"},
     # The programs: every layer, and the Clang library only through its loader's interface.
     "tools": RUNTIME | {"io", "resolve", "check", "gen", "clone", "tooling", "usercode", "wire", "sim",
-                        "launch", "testing"},
+                        "launch", "testing", "dot", "monitor"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"((?:scc/)?(?:[a-z_]+/)*)[A-Za-z0-9_.]+\.h"')
 

@@ -1,0 +1,65 @@
+#include "scc/launch/MonitorRun.h"
+
+#include <charconv>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "scc/monitor/ChartJson.h"
+
+namespace scc::launch {
+
+std::optional<ListenAddress> parseListenAddress(const std::string& text, std::string& error) {
+  ListenAddress out;
+  std::string port = text;
+  if (auto colon = text.rfind(':'); colon != std::string::npos) {
+    out.host = text.substr(0, colon);
+    port = text.substr(colon + 1);
+    if (out.host.size() >= 2 && out.host.front() == '[' && out.host.back() == ']')
+      out.host = out.host.substr(1, out.host.size() - 2);
+  }
+  auto [end, ec] = std::from_chars(port.data(), port.data() + port.size(), out.port);
+  if (out.host.empty() || port.empty() || ec != std::errc() || end != port.data() + port.size() ||
+      out.port < 0 || out.port > 65535) {
+    error = "'" + text + "' is not [HOST:]PORT (for example 8080 or 127.0.0.1:8080; 0: any port)";
+    return std::nullopt;
+  }
+  return out;
+}
+
+bool isLoopback(const std::string& host) {
+  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+std::unique_ptr<MonitorRun> MonitorRun::start(const resolve::Workspace& ws,
+                                              const model::Group& group, const model::State& state,
+                                              const ListenAddress& where, std::string& error) {
+  std::unique_ptr<MonitorRun> self(new MonitorRun);
+  monitor::ServerOptions options;
+  options.host = where.host;
+  options.port = where.port;
+  options.chart = monitor::chartJson(ws, group, state, "live");
+  options.feed = &self->feed_;
+  self->server_ = monitor::MonitorServer::start(std::move(options), error);
+  if (!self->server_) return nullptr;
+  return self;
+}
+
+bool MonitorRun::waitForPage(std::chrono::milliseconds patience) const {
+  auto until = std::chrono::steady_clock::now() + patience;
+  while (!server_->pageConnected()) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+void MonitorRun::finish(const runtime::RunResult& result) {
+  nlohmann::json summary{{"endState", result.endState},
+                         {"event", result.event},
+                         {"reason", result.reason},
+                         {"durationMs", result.durationMs}};
+  feed_.finish(summary.dump());
+  server_->stop();
+}
+
+}  // namespace scc::launch

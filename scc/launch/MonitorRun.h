@@ -1,0 +1,48 @@
+#pragma once
+// scc run --monitor [HOST:]PORT: the live view of the run (scc/monitor) set up beside it: the
+// feed that taps the trace, the chart drawn from the workspace, and the server, on 127.0.0.1
+// unless the address says otherwise.
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "scc/monitor/MonitorFeed.h"
+#include "scc/monitor/MonitorServer.h"
+#include "scc/resolve/Workspace.h"
+#include "scc/runtime/Statechart.h"
+
+namespace scc::launch {
+
+struct ListenAddress {
+  std::string host = "127.0.0.1";
+  int port = 0;
+};
+
+// "PORT", "HOST:PORT" or "[IPV6]:PORT"; nullopt and `error` set for anything else.
+std::optional<ListenAddress> parseListenAddress(const std::string& text, std::string& error);
+
+// Whether `host` is a loopback address (127.0.0.0/8, ::1, localhost): anything else serves the
+// run's values to the network, which scc run says.
+bool isLoopback(const std::string& host);
+
+class MonitorRun {
+ public:
+  // The monitor of `state` of `group`; nullptr and `error` set when it cannot listen.
+  static std::unique_ptr<MonitorRun> start(const resolve::Workspace& ws, const model::Group& group,
+                                           const model::State& state, const ListenAddress& where,
+                                           std::string& error);
+  runtime::TraceTap& tap() { return feed_; }
+  [[nodiscard]] std::string url() const { return server_->url(); }
+  // Until a page reads the run's events or `patience` passes: whether a page came. (A signal
+  // meanwhile ends scc run through RunSignals.)
+  [[nodiscard]] bool waitForPage(std::chrono::milliseconds patience) const;
+  // The run is over: pages see how it ended, then the server stops.
+  void finish(const runtime::RunResult& result);
+
+ private:
+  monitor::MonitorFeed feed_;
+  std::unique_ptr<monitor::MonitorServer> server_;
+};
+
+}  // namespace scc::launch

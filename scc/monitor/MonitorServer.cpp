@@ -1,0 +1,115 @@
+#include "scc/monitor/MonitorServer.h"
+
+#include <httplib.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "scc/monitor/MonitorPage.h"
+
+namespace scc::monitor {
+namespace {
+
+constexpr auto kTick = std::chrono::milliseconds(100);
+
+// One server-sent event: the snapshot as JSON, records as raw JSON (they are JSON already).
+std::string eventText(const MonitorFeed::Snapshot& s) {
+  std::string data = "{\"seq\":" + std::to_string(s.seq) +
+                     ",\"skipped\":" + std::to_string(s.skipped) +
+                     ",\"active\":" + nlohmann::json(s.active).dump() + ",\"records\":[";
+  for (std::size_t k = 0; k < s.records.size(); ++k) {
+    if (k != 0) data += ',';
+    data += s.records[k];
+  }
+  data += "]";
+  if (!s.finished.empty()) data += ",\"finished\":" + s.finished;
+  data += "}";
+  return "data: " + data + "\n\n";
+}
+
+}  // namespace
+
+std::unique_ptr<MonitorServer> MonitorServer::start(ServerOptions options, std::string& error) {
+  std::unique_ptr<MonitorServer> self(new MonitorServer);
+  self->options_ = std::move(options);
+  self->server_ = std::make_unique<httplib::Server>();
+  httplib::Server& srv = *self->server_;
+  MonitorServer* me = self.get();
+
+  srv.Get("/", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(std::string(pageHtml()), "text/html; charset=utf-8");
+    res.set_header("Cache-Control", "no-store");
+  });
+  srv.Get("/chart", [me](const httplib::Request&, httplib::Response& res) {
+    res.set_content(me->options_.chart, "application/json");
+  });
+  srv.Get("/trace", [me](const httplib::Request&, httplib::Response& res) {
+    if (!me->options_.trace) {
+      res.status = 404;
+      return;
+    }
+    me->connected_ = true;
+    res.set_content(*me->options_.trace, "application/x-ndjson");
+  });
+  srv.Post("/select", [me](const httplib::Request& req, httplib::Response& res) {
+    if (me->options_.feed != nullptr) me->options_.feed->select(req.body);
+    res.status = 204;
+  });
+  srv.Get("/events", [me](const httplib::Request&, httplib::Response& res) {
+    if (me->options_.feed == nullptr) {
+      res.status = 404;
+      return;
+    }
+    me->connected_ = true;
+    res.set_header("Cache-Control", "no-store");
+    auto cursor = std::make_shared<std::uint64_t>(0);
+    res.set_chunked_content_provider(
+        "text/event-stream", [me, cursor](std::size_t, httplib::DataSink& sink) {
+          if (me->stopping_) {
+            // The last snapshot (the run's end), then the stream ends.
+            std::string last = eventText(me->options_.feed->since(*cursor));
+            sink.write(last.data(), last.size());
+            sink.done();
+            return true;
+          }
+          MonitorFeed::Snapshot s = me->options_.feed->since(*cursor);
+          *cursor = s.seq;
+          std::string text = eventText(s);
+          if (!sink.write(text.data(), text.size())) return false;  // the page went away
+          std::this_thread::sleep_for(kTick);
+          return true;
+        });
+  });
+
+  self->port_ =
+      self->options_.port == 0
+          ? srv.bind_to_any_port(self->options_.host)
+          : (srv.bind_to_port(self->options_.host, self->options_.port) ? self->options_.port : -1);
+  if (self->port_ <= 0) {
+    error = "cannot listen on " + self->options_.host + ":" + std::to_string(self->options_.port) +
+            " (in use, or not an address of this machine)";
+    return nullptr;
+  }
+  self->thread_ = std::thread([me] { me->server_->listen_after_bind(); });
+  return self;
+}
+
+std::string MonitorServer::url() const {
+  std::string host =
+      options_.host.find(':') != std::string::npos ? "[" + options_.host + "]" : options_.host;
+  return "http://" + host + ":" + std::to_string(port_) + "/";
+}
+
+void MonitorServer::stop() {
+  if (stopping_.exchange(true)) return;
+  // A stream that is sleeping sends its last snapshot within a tick; then the server ends.
+  std::this_thread::sleep_for(2 * kTick);
+  server_->stop();
+  if (thread_.joinable()) thread_.join();
+}
+
+MonitorServer::~MonitorServer() {
+  stop();
+}
+
+}  // namespace scc::monitor

@@ -1,0 +1,56 @@
+#pragma once
+// The monitor's web server (cpp-httplib), on its own threads: one page and what it reads.
+//   GET  /        the page (page/monitor.html, built into the binary: nothing from the network)
+//   GET  /chart   the chart to draw (ChartJson.h)
+//   GET  /events  live: server-sent events, a snapshot of the feed every 100 ms
+//   POST /select  live: the state whose values the page shows (the body is its path)
+//   GET  /trace   replay: the trace file (JSON lines), which the page plays back itself
+// It listens on the address it is given (scc run makes that 127.0.0.1 unless told otherwise).
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "scc/monitor/MonitorFeed.h"
+
+namespace httplib {
+class Server;
+}
+
+namespace scc::monitor {
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";
+  int port = 0;                      // 0: any free port
+  std::string chart;                 // chartJson()
+  MonitorFeed* feed = nullptr;       // live
+  std::optional<std::string> trace;  // replay: the trace's text
+};
+
+class MonitorServer {
+ public:
+  // Listening once it returns; nullptr and `error` set when the address cannot be bound.
+  static std::unique_ptr<MonitorServer> start(ServerOptions options, std::string& error);
+  ~MonitorServer();
+  MonitorServer(const MonitorServer&) = delete;
+  MonitorServer& operator=(const MonitorServer&) = delete;
+
+  [[nodiscard]] int port() const { return port_; }
+  [[nodiscard]] std::string url() const;
+  // Whether a page has read the events (or the trace) since the server started.
+  [[nodiscard]] bool pageConnected() const { return connected_.load(); }
+  // Ends the event streams (a page sees the run end) and the server.
+  void stop();
+
+ private:
+  MonitorServer() = default;
+  ServerOptions options_;
+  std::unique_ptr<httplib::Server> server_;
+  std::thread thread_;
+  int port_ = 0;
+  std::atomic<bool> connected_{false};
+  std::atomic<bool> stopping_{false};
+};
+
+}  // namespace scc::monitor

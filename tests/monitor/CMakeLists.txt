@@ -1,0 +1,17 @@
+# The live monitor (scc run --monitor) and the replay (scc monitor): the feed's sampling
+# (GoogleTest), the server over HTTP as a page reads it (Python), and the page itself in a
+# headless chromium (playwright-core; skipped without chromium, node and npm).
+add_executable(scc_monitor_tests MonitorFeedTest.cpp)
+target_link_libraries(scc_monitor_tests PRIVATE scc_monitor GTest::gtest_main)
+scc_warnings(scc_monitor_tests)
+gtest_discover_tests(scc_monitor_tests PROPERTIES LABELS "monitor;unit")
+
+set(monitor_group ${CMAKE_CURRENT_SOURCE_DIR}/data/MonitorTests/source/MonitorTests/statecharts/MonitorGroup/MonitorGroup.scgxml)
+add_test(NAME monitor.http
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/monitor-http.py
+                 $<TARGET_FILE:scc> ${monitor_group} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(monitor.http PROPERTIES LABELS monitor TIMEOUT 90)
+add_test(NAME monitor.browser
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run-browser-test.sh
+                 $<TARGET_FILE:scc> ${monitor_group} ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(monitor.browser PROPERTIES LABELS monitor TIMEOUT 240 SKIP_RETURN_CODE 77)
