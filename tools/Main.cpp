@@ -91,8 +91,10 @@ CLI::App* addRun(CLI::App& scc, RunOptions& o) {
                   "Serve a live view of the run (active states, transitions, values, events) at "
                   "http://HOST:PORT/; HOST is 127.0.0.1 unless given, PORT 0 picks a free one")
       ->type_name("[HOST:]PORT");
+  CLI::Option* monitorOption = cmd->get_option("--monitor");
   cmd->add_flag("--monitor-wait", o.monitorWait,
-                "With --monitor, start the chart only once a page shows it (at most 60 s)");
+                "With --monitor, start the chart only once a page shows it (at most 60 s)")
+      ->needs(monitorOption);
   cmd->add_option("--timeout-ms", o.timeoutMs,
                   "Stop the run (onBreak) after N milliseconds; exit 3")
       ->type_name("N")

@@ -32,7 +32,7 @@ bool readTrace(const std::string& path, const std::string& text, std::string& to
   for (int number = 1; std::getline(in, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     auto j = nlohmann::json::parse(line, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || !j.contains("kind")) {
+    if (j.is_discarded() || !j.is_object() || !j.contains("kind") || !j["kind"].is_string()) {
       error = path + ":" + std::to_string(number) +
               ": not a record of a scc run trace (one JSON object per line, from scc run --trace)";
       return false;
@@ -70,7 +70,10 @@ int runMonitor(const MonitorOptions& options) {
   for (const auto& g : session.workspace.groups()) {
     if (fs::equivalent(g->file, options.groupFile, ec)) group = g.get();
   }
-  if (group == nullptr) return session.finish() == kExitOk ? kExitUsage : kExitDiagnostics;
+  if (group == nullptr) {
+    if (session.finish() != kExitOk) return kExitDiagnostics;
+    return usageError("'" + options.groupFile + "' is not a statechart group file");
+  }
   const model::StateEntry* entry = group->findStateByName(stateName);
   if (entry == nullptr || !entry->state) {
     return usageError("group '" + group->name + "' has no state '" + stateName +

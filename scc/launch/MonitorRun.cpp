@@ -1,5 +1,8 @@
 #include "scc/launch/MonitorRun.h"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+
 #include <charconv>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -27,7 +30,11 @@ std::optional<ListenAddress> parseListenAddress(const std::string& text, std::st
 }
 
 bool isLoopback(const std::string& host) {
-  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+  if (host == "localhost") return true;
+  in_addr v4{};
+  if (inet_pton(AF_INET, host.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
+  in6_addr v6{};
+  return inet_pton(AF_INET6, host.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6);
 }
 
 std::unique_ptr<MonitorRun> MonitorRun::start(const resolve::Workspace& ws,
@@ -58,7 +65,7 @@ void MonitorRun::finish(const runtime::RunResult& result) {
                          {"event", result.event},
                          {"reason", result.reason},
                          {"durationMs", result.durationMs}};
-  feed_.finish(summary.dump());
+  feed_.finish(summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   server_->stop();
 }
 

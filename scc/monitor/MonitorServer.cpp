@@ -1,6 +1,8 @@
 #include "scc/monitor/MonitorServer.h"
 
+#include <arpa/inet.h>
 #include <httplib.h>
+#include <netinet/in.h>
 
 #include <chrono>
 #include <nlohmann/json.hpp>
@@ -11,6 +13,11 @@ namespace scc::monitor {
 namespace {
 
 constexpr auto kTick = std::chrono::milliseconds(100);
+
+bool isAddress(const std::string& name) {
+  unsigned char buf[sizeof(in6_addr)];
+  return inet_pton(AF_INET, name.c_str(), buf) == 1 || inet_pton(AF_INET6, name.c_str(), buf) == 1;
+}
 
 // One server-sent event: the snapshot as JSON, records as raw JSON (they are JSON already).
 std::string eventText(const MonitorFeed::Snapshot& s) {
@@ -35,6 +42,34 @@ std::unique_ptr<MonitorServer> MonitorServer::start(ServerOptions options, std::
   self->server_ = std::make_unique<httplib::Server>();
   httplib::Server& srv = *self->server_;
   MonitorServer* me = self.get();
+  // cpp-httplib sets SO_REUSEPORT by default: a second run on the same port would bind too and
+  // the kernel would share the pages between the runs. Only SO_REUSEADDR, as any server.
+  srv.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
+  // One request per connection: an idle keep-alive connection of the page would hold the end
+  // of the run for httplib's keep-alive timeout (5 s).
+  srv.set_keep_alive_max_count(1);
+  srv.set_payload_max_length(4096);
+  // DNS rebinding: a web site whose name resolves to 127.0.0.1 could read the run's values
+  // through the page's own browser. Only requests addressed to this server by its address.
+  const std::string host = self->options_.host;
+  srv.set_pre_routing_handler([host, me](const httplib::Request& req, httplib::Response& res) {
+    std::string asked = req.get_header_value("Host");
+    std::string name = asked.substr(0, asked.rfind(':'));
+    if (!name.empty() && name.front() == '[') name = name.substr(1, name.size() - 2);
+    // An address, not a name (a rebinding attack needs a name), or the name it was given.
+    bool ok = name == host || name == "localhost" || isAddress(name);
+    bool portOk = asked.size() > name.size() &&
+                  asked.substr(asked.rfind(':') + 1) == std::to_string(me->port_);
+    if (ok && portOk) return httplib::Server::HandlerResponse::Unhandled;
+    res.status = 403;
+    res.set_content("scc monitor: requests must name this server (Host " + host + ":" +
+                        std::to_string(me->port_) + ")\n",
+                    "text/plain");
+    return httplib::Server::HandlerResponse::Handled;
+  });
 
   srv.Get("/", [](const httplib::Request&, httplib::Response& res) {
     res.set_content(std::string(pageHtml()), "text/html; charset=utf-8");
@@ -91,6 +126,9 @@ std::unique_ptr<MonitorServer> MonitorServer::start(ServerOptions options, std::
     return nullptr;
   }
   self->thread_ = std::thread([me] { me->server_->listen_after_bind(); });
+  // Server::stop() does nothing before the listening thread runs: wait for it.
+  while (!srv.is_running())
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   return self;
 }
 

@@ -9,6 +9,9 @@
 namespace scc::runtime {
 namespace {
 
+// A user's exception text or a parameter may not be UTF-8; a record must still be written.
+constexpr auto kReplaceBadUtf8 = nlohmann::json::error_handler_t::replace;
+
 nlohmann::json parameters(const ParamTable& table, const ParamValues& values) {
   nlohmann::json j = nlohmann::json::object();
   for (std::size_t k = 0; k < table.size(); ++k) {
@@ -66,7 +69,7 @@ void Trace::eventSent(const Event& e) {
       p[name] = nlohmann::json::parse(json::encodePlainValue(value));
     j["params"] = p;
   }
-  write(j.dump(), who);
+  write(j.dump(-1, ' ', false, kReplaceBadUtf8), who);
 }
 
 void Trace::eventProcessed(const Event& e, std::string_view parentPath) {
@@ -78,7 +81,7 @@ void Trace::eventProcessed(const Event& e, std::string_view parentPath) {
                        {"from", e.source->path},
                        {"visit", e.generation},
                        {"level", parentPath}}
-            .dump(),
+            .dump(-1, ' ', false, kReplaceBadUtf8),
         who);
 }
 
@@ -91,7 +94,7 @@ void Trace::eventDropped(const Event& e, std::string_view why) {
                        {"from", e.source->path},
                        {"visit", e.generation},
                        {"why", why}}
-            .dump(),
+            .dump(-1, ' ', false, kReplaceBadUtf8),
         who);
 }
 
@@ -104,7 +107,7 @@ void Trace::stateEntered(const Instance& i) {
                        {"state", i.path},
                        {"visit", i.generation.load()},
                        {"inputs", parameters(i.spec.inputs, i.inputs)}}
-            .dump(),
+            .dump(-1, ' ', false, kReplaceBadUtf8),
         who);
 }
 
@@ -124,7 +127,7 @@ void Trace::stateLeft(const Instance& i, bool broken) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - i.enteredAt)
             .count();
   }
-  write(j.dump(), who);
+  write(j.dump(-1, ' ', false, kReplaceBadUtf8), who);
 }
 
 void Trace::transition(const Instance& parent, std::string_view from, std::string_view to,
@@ -137,14 +140,15 @@ void Trace::transition(const Instance& parent, std::string_view from, std::strin
                        {"from", from},
                        {"to", to},
                        {"event", program_.eventName(e.id)}}
-            .dump(),
+            .dump(-1, ' ', false, kReplaceBadUtf8),
         who);
 }
 
 void Trace::note(std::string_view kind, std::string_view path, std::string_view message) {
   Takers who = takers(kind, path);
   if (!who) return;
-  write(nlohmann::json{{"t", now()}, {"kind", kind}, {"state", path}, {"message", message}}.dump(),
+  write(nlohmann::json{{"t", now()}, {"kind", kind}, {"state", path}, {"message", message}}.dump(
+            -1, ' ', false, kReplaceBadUtf8),
         who);
 }
 

@@ -13,6 +13,7 @@ import socket
 import subprocess
 import sys
 import time
+import urllib.error
 import urllib.request
 
 scc, group, work = sys.argv[1:4]
@@ -79,6 +80,18 @@ try:
         s.settimeout(2)
         check(s.connect_ex((addr, port)) != 0, "the monitor does not listen on " + addr)
         s.close()
+    # A name that is not this server's (DNS rebinding) is refused; a second run cannot take
+    # the port (cpp-httplib's SO_REUSEPORT would let it share it).
+    req = urllib.request.Request(base + "chart", headers={"Host": f"evil.example:{port}"})
+    try:
+        urllib.request.urlopen(req, timeout=5)
+        check(False, "a request for another host name is refused")
+    except urllib.error.HTTPError as e:
+        check(e.code == 403, "a request for another host name is refused (403)")
+    second = subprocess.run([scc, "run", "--single-process", group, "Steps", "--monitor", str(port)],
+                            capture_output=True, text=True, timeout=30)
+    check(second.returncode == 2 and "cannot listen" in second.stderr,
+          "a second run on the same port is a usage error: " + second.stderr.strip())
     # The events: the chart starts when a page reads them (--monitor-wait).
     actives = []
     finished = None
@@ -142,6 +155,10 @@ check(bad.returncode == 2 and "not a record of a scc run trace" in bad.stderr,
 bad = subprocess.run([scc, "run", "--single-process", group, "Steps", "--monitor", "host:x"],
                      capture_output=True, text=True)
 check(bad.returncode == 2 and "[HOST:]PORT" in bad.stderr, "a bad --monitor address: " + bad.stderr.strip())
+
+bad = subprocess.run([scc, "run", "--single-process", group, "Steps", "--monitor-wait"],
+                     capture_output=True, text=True)
+check(bad.returncode == 2 and "--monitor" in bad.stderr, "--monitor-wait needs --monitor: " + bad.stderr.strip())
 
 print(f"{len(failures)} failed")
 sys.exit(1 if failures else 0)
