@@ -52,6 +52,9 @@ std::unique_ptr<MonitorServer> MonitorServer::start(ServerOptions options, std::
   // of the run for httplib's keep-alive timeout (5 s).
   srv.set_keep_alive_max_count(1);
   srv.set_payload_max_length(4096);
+  // Each open page holds a worker for its event stream: 16, not httplib's 8, so that a few
+  // pages (and their reloads) never starve the requests for the page and the chart.
+  srv.new_task_queue = [] { return new httplib::ThreadPool(16); };
   // DNS rebinding: a web site whose name resolves to 127.0.0.1 could read the run's values
   // through the page's own browser. Only requests addressed to this server by its address.
   const std::string host = self->options_.host;

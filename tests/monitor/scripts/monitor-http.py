@@ -129,6 +129,26 @@ finally:
         run.kill()
         run.wait()
 
+# Ten pages at once: each holds a stream, and the page and the chart still answer.
+run = subprocess.Popen([scc, "run", "--single-process", group, "Steps", "--monitor", "0"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+try:
+    base, seen = url_of(run, r"monitor at (http://127\.0\.0\.1:\d+/)")
+    streams = [urllib.request.urlopen(base + "events", timeout=10) for _ in range(10)]
+    for st in streams:
+        st.readline()  # each has its first event
+    start = time.time()
+    status, _, _ = get(base + "chart", timeout=3)
+    check(status == 200 and time.time() - start < 1, "with ten pages open, GET /chart answers at once")
+    for st in streams:
+        st.close()
+    run.communicate(timeout=20)
+    check(run.returncode == 0, "the run with ten pages ends as without them")
+finally:
+    if run.poll() is None:
+        run.kill()
+        run.wait()
+
 # The replay of that run's trace.
 replay = subprocess.Popen([scc, "monitor", trace, group, "--listen", "127.0.0.1:0"],
                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
