@@ -95,6 +95,11 @@ CLI::App* addRun(CLI::App& scc, RunOptions& o) {
   cmd->add_flag("--monitor-wait", o.monitorWait,
                 "With --monitor, start the chart only once a page shows it (at most 60 s)")
       ->needs(monitorOption);
+  cmd->add_option("--break", o.breaks,
+                  "Pause before entering these states (a path such as Top/Sub, or a name); "
+                  "Enter goes on, s and Enter steps to the next state; repeatable")
+      ->type_name("STATE[,STATE...]")
+      ->allow_extra_args(false);
   cmd->add_option("--timeout-ms", o.timeoutMs,
                   "Stop the run (onBreak) after N milliseconds; exit 3")
       ->type_name("N")

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "scc/json/ValueCodec.h"
+#include "scc/launch/Breakpoints.h"
 #include "scc/launch/DistributedRun.h"
 #include "scc/launch/MonitorRun.h"
 #include "scc/launch/RunSignals.h"
@@ -234,7 +235,8 @@ std::optional<std::string> simOfferersError(const RunOptions& options, launch::S
 // --monitor: the live view, on the address given (127.0.0.1 unless it names a host).
 std::unique_ptr<launch::MonitorRun> startMonitor(const RunOptions& options,
                                                  const resolve::Workspace& ws,
-                                                 const model::Group& group, std::string& error) {
+                                                 const model::Group& group,
+                                                 launch::Breakpoints* breaks, std::string& error) {
   auto where = launch::parseListenAddress(*options.monitor, error);
   if (!where) {
     error = "--monitor " + error;
@@ -245,7 +247,7 @@ std::unique_ptr<launch::MonitorRun> startMonitor(const RunOptions& options,
     error = "--monitor: no state '" + options.state + "' in group '" + group.name + "'";
     return nullptr;
   }
-  auto monitor = launch::MonitorRun::start(ws, group, *entry->state, *where, error);
+  auto monitor = launch::MonitorRun::start(ws, group, *entry->state, *where, breaks, error);
   if (!monitor) {
     error = "--monitor: " + error;
     return nullptr;
@@ -256,6 +258,44 @@ std::unique_ptr<launch::MonitorRun> startMonitor(const RunOptions& options,
   }
   std::cerr << "scc run: monitor at " << monitor->url() << '\n';
   return monitor;
+}
+
+// Where a paused run says so, and how it goes on again.
+void listenToBreakpoints(launch::Breakpoints& breaks, launch::RunSignals& signals,
+                         launch::MonitorRun* monitor) {
+  launch::Breakpoints::Listener listener;
+  listener.paused = [monitor](const std::string& path, const std::string& inputs) {
+    std::cerr << "scc run: paused before entering " << path << ", inputs " << inputs
+              << "; Enter goes on, s and Enter steps to the next state" << std::endl;
+    if (monitor != nullptr) {
+      auto where = nlohmann::json::parse(inputs, nullptr, false);
+      monitor->feed().setPaused(nlohmann::json{
+          {"state", path},
+          {"inputs", where.is_discarded()
+                         ? nlohmann::json()
+                         : where}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+    }
+  };
+  listener.resumed = [monitor] {
+    if (monitor != nullptr) monitor->feed().setPaused("");
+    std::cerr << "scc run: going on" << std::endl;
+  };
+  breaks.setListener(std::move(listener));
+  signals.setPausedFor([&breaks] { return breaks.pausedFor(); });
+}
+
+// The terminal's side of --break: a line goes on, "s" steps. Detached: it ends with the process
+// (a read of the terminal cannot be interrupted otherwise).
+void readBreakCommands(launch::Breakpoints& breaks) {
+  std::thread([&breaks] {
+    std::string line;
+    while (std::getline(std::cin, line)) {
+      if (line == "s" || line == "step")
+        breaks.step();
+      else
+        breaks.resume();
+    }
+  }).detach();
 }
 
 }  // namespace
@@ -302,9 +342,19 @@ int runRun(const RunOptions& options) {
     trace = std::make_unique<runtime::Trace>(*options.trace, program);
     if (!trace->ok()) return usageError("cannot write the trace to '" + *options.trace + "'");
   }
+  // Breakpoints pause the statechart clock, which a simulated robot owns: not with one (yet).
+  const bool simulated = options.scene || options.robot || options.scenario;
+  if (!options.breaks.empty() && simulated) {
+    return usageError(
+        "--break does not work with a simulated robot yet: its time would go on while the chart "
+        "is paused");
+  }
+  std::unique_ptr<launch::Breakpoints> breaks;
+  if (!options.breaks.empty() || (options.monitor && !simulated))
+    breaks = std::make_unique<launch::Breakpoints>(launch::splitBreakStates(options.breaks));
   std::unique_ptr<launch::MonitorRun> monitor;
   if (options.monitor) {
-    monitor = startMonitor(options, session.workspace, *top.group, error);
+    monitor = startMonitor(options, session.workspace, *top.group, breaks.get(), error);
     if (!monitor) return usageError(error);
     if (!trace) trace = std::make_unique<runtime::Trace>(program);
     trace->setTap(&monitor->tap());
@@ -337,6 +387,11 @@ int runRun(const RunOptions& options) {
   runtime::Statechart chart(top.program, sim ? sim->components() : topComponents.get());
   if (sim) sim->attach(chart);
   chart.setTrace(trace.get());
+  if (breaks) {
+    listenToBreakpoints(*breaks, signals, monitor.get());
+    chart.setEntryHook(breaks.get());
+    if (!options.breaks.empty()) readBreakCommands(*breaks);
+  }
   chart.setStateLibrary(&library);
   if (distributed) chart.setRemoteStates(&distributed->remoteStates());
   if (monitor && options.monitorWait) {

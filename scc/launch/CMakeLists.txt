@@ -3,7 +3,7 @@
 # distributed run, the signals of a run, the simulated robot of `scc run --scene`, and the
 # IceGrid descriptor of `scc deploy`.
 set(launch_sources ProgramBuilder.cpp WorkspaceLibrary.cpp TopGroup.cpp Offerer.cpp GroupPlugins.cpp DistributedRun.cpp RunSignals.cpp
-                   MonitorRun.cpp
+                   MonitorRun.cpp Breakpoints.cpp
                    DeployDescriptor.cpp)
 if(SCC_WITH_SIM)
   list(APPEND launch_sources SimRun.cpp SimRecord.cpp SimScenario.cpp)

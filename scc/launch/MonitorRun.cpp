@@ -37,15 +37,31 @@ bool isLoopback(const std::string& host) {
   return inet_pton(AF_INET6, host.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6);
 }
 
+// The page's buttons, on the run's breakpoints.
+class MonitorRun::BreakControl : public monitor::RunControl {
+ public:
+  explicit BreakControl(Breakpoints& breaks) : breaks_(breaks) {}
+  void resume() override { breaks_.resume(); }
+  void step() override { breaks_.step(); }
+  void toggleBreak(const std::string& state) override { breaks_.toggle(state); }
+  [[nodiscard]] std::vector<std::string> breakStates() const override { return breaks_.states(); }
+
+ private:
+  Breakpoints& breaks_;
+};
+
 std::unique_ptr<MonitorRun> MonitorRun::start(const resolve::Workspace& ws,
                                               const model::Group& group, const model::State& state,
-                                              const ListenAddress& where, std::string& error) {
+                                              const ListenAddress& where, Breakpoints* breaks,
+                                              std::string& error) {
   std::unique_ptr<MonitorRun> self(new MonitorRun);
+  if (breaks != nullptr) self->control_ = std::make_unique<BreakControl>(*breaks);
   monitor::ServerOptions options;
   options.host = where.host;
   options.port = where.port;
   options.chart = monitor::chartJson(ws, group, state, "live");
   options.feed = &self->feed_;
+  options.control = self->control_.get();
   self->server_ = monitor::MonitorServer::start(std::move(options), error);
   if (!self->server_) return nullptr;
   return self;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "scc/launch/Breakpoints.h"
 #include "scc/monitor/MonitorFeed.h"
 #include "scc/monitor/MonitorServer.h"
 #include "scc/resolve/Workspace.h"
@@ -28,10 +29,12 @@ bool isLoopback(const std::string& host);
 
 class MonitorRun {
  public:
-  // The monitor of `state` of `group`; nullptr and `error` set when it cannot listen.
+  // The monitor of `state` of `group`, with the page's breakpoints in `breaks` when there are
+  // (not with a simulated robot); nullptr and `error` set when it cannot listen.
   static std::unique_ptr<MonitorRun> start(const resolve::Workspace& ws, const model::Group& group,
                                            const model::State& state, const ListenAddress& where,
-                                           std::string& error);
+                                           Breakpoints* breaks, std::string& error);
+  monitor::MonitorFeed& feed() { return feed_; }
   runtime::TraceTap& tap() { return feed_; }
   [[nodiscard]] std::string url() const { return server_->url(); }
   // Until a page reads the run's events or `patience` passes: whether a page came. (A signal
@@ -41,7 +44,9 @@ class MonitorRun {
   void finish(const runtime::RunResult& result);
 
  private:
+  class BreakControl;
   monitor::MonitorFeed feed_;
+  std::unique_ptr<monitor::RunControl> control_;
   std::unique_ptr<monitor::MonitorServer> server_;
 };
 

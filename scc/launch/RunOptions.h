@@ -39,6 +39,8 @@ struct RunOptions {
   // once a page reads it (at most 60 s).
   std::optional<std::string> monitor;
   bool monitorWait = false;
+  // --break STATE[,...]: pause before entering these states (Breakpoints.h).
+  std::vector<std::string> breaks;
   std::string groupFile;
   std::string state;
 };

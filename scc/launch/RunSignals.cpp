@@ -84,6 +84,11 @@ void RunSignals::release() {
   wake();
 }
 
+void RunSignals::setPausedFor(std::function<std::chrono::steady_clock::duration()> pausedFor) {
+  std::lock_guard lock(mutex_);
+  pausedFor_ = std::move(pausedFor);
+}
+
 // SIGUSR1 is ours: it makes the thread look at the state again.
 void RunSignals::wake() {
   pthread_kill(thread_.native_handle(), SIGUSR1);
@@ -96,11 +101,18 @@ void RunSignals::loop() {
       std::lock_guard lock(mutex_);
       if (quit_) return;
       deadline = deadline_;
+      // Breakpoints' paused time does not count (Breakpoints takes no lock of ours).
+      if (deadline && pausedFor_) *deadline += pausedFor_();
     }
     int sig = waitForSignal(signals_, deadline);
     std::lock_guard lock(mutex_);
     if (quit_) return;
     if (sig == SIGUSR1) continue;
+    // A pause began while we waited: the deadline has moved on.
+    if (sig == 0 && deadline_ && pausedFor_ &&
+        std::chrono::steady_clock::now() < *deadline_ + pausedFor_()) {
+      continue;
+    }
     if (chart_ != nullptr) {
       chart_->stop(sig == 0 ? runtime::RunResult::Outcome::TimedOut
                             : runtime::RunResult::Outcome::Stopped);

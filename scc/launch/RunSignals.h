@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -33,6 +34,9 @@ class RunSignals {
   void watch(runtime::Statechart& chart,
              std::optional<std::chrono::steady_clock::time_point> deadline);
   void release();
+  // How long the run has been paused at breakpoints (Breakpoints::pausedFor): the deadline
+  // moves on by it, so that paused time does not count. Set before watch().
+  void setPausedFor(std::function<std::chrono::steady_clock::duration()> pausedFor);
 
  private:
   void loop();
@@ -44,6 +48,7 @@ class RunSignals {
   runtime::Statechart* chart_ = nullptr;
   std::optional<std::chrono::steady_clock::time_point> deadline_;
   bool ran_ = false;  // the chart ran (and was released)
+  std::function<std::chrono::steady_clock::duration()> pausedFor_;
   bool quit_ = false;
   std::thread thread_;
 };

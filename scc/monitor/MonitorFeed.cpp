@@ -94,6 +94,11 @@ void MonitorFeed::finish(std::string summary) {
   finished_ = std::move(summary);
 }
 
+void MonitorFeed::setPaused(std::string where) {
+  std::lock_guard lock(mutex_);
+  paused_ = std::move(where);
+}
+
 MonitorFeed::Snapshot MonitorFeed::since(std::uint64_t seq) const {
   Snapshot out;
   {
@@ -105,6 +110,7 @@ MonitorFeed::Snapshot MonitorFeed::since(std::uint64_t seq) const {
     }
     out.skipped = skipped_.load(std::memory_order_relaxed);
     out.finished = finished_;
+    out.paused = paused_;
     std::uint64_t first = seq_ - records_.size() + 1;  // the number of records_.front()
     std::uint64_t from = std::max(first, seq + 1);
     for (std::uint64_t n = from; n <= seq_; ++n)

@@ -43,6 +43,8 @@ class MonitorFeed : public runtime::TraceTap {
   void select(std::string path);
   // The run is over: `summary` (JSON) says how it ended.
   void finish(std::string summary);
+  // Paused at a breakpoint: where and with what inputs (JSON); empty when it goes on.
+  void setPaused(std::string where);
 
   struct Snapshot {
     std::uint64_t seq = 0;             // of the newest record
@@ -50,6 +52,7 @@ class MonitorFeed : public runtime::TraceTap {
     std::vector<std::string> records;  // those after the `seq` asked for (oldest first)
     std::uint64_t skipped = 0;         // records the sample left out, in all
     std::string finished;              // the summary, once the run is over
+    std::string paused;                // where the run is paused (JSON), if it is
   };
   [[nodiscard]] Snapshot since(std::uint64_t seq) const;
 
@@ -77,6 +80,7 @@ class MonitorFeed : public runtime::TraceTap {
   std::deque<std::string> records_;  // the newest `keep`; the last has number seq_
   std::uint64_t seq_ = 0;
   std::string finished_;
+  std::string paused_;
   // The sample: records it may still take, refilled by refiller_.
   std::atomic<std::int64_t> allowance_;
   std::atomic<std::uint64_t> skipped_{0};

@@ -20,7 +20,7 @@ bool isAddress(const std::string& name) {
 }
 
 // One server-sent event: the snapshot as JSON, records as raw JSON (they are JSON already).
-std::string eventText(const MonitorFeed::Snapshot& s) {
+std::string eventText(const MonitorFeed::Snapshot& s, const RunControl* control) {
   std::string data = "{\"seq\":" + std::to_string(s.seq) +
                      ",\"skipped\":" + std::to_string(s.skipped) +
                      ",\"active\":" + nlohmann::json(s.active).dump() + ",\"records\":[";
@@ -30,6 +30,9 @@ std::string eventText(const MonitorFeed::Snapshot& s) {
   }
   data += "]";
   if (!s.finished.empty()) data += ",\"finished\":" + s.finished;
+  if (!s.paused.empty()) data += ",\"paused\":" + s.paused;
+  if (control != nullptr)
+    data += ",\"breakpoints\":" + nlohmann::json(control->breakStates()).dump();
   data += "}";
   return "data: " + data + "\n\n";
 }
@@ -93,6 +96,20 @@ std::unique_ptr<MonitorServer> MonitorServer::start(ServerOptions options, std::
     if (me->options_.feed != nullptr) me->options_.feed->select(req.body);
     res.status = 204;
   });
+  for (const char* what : {"/resume", "/step", "/break"}) {
+    srv.Post(what, [me, what](const httplib::Request& req, httplib::Response& res) {
+      RunControl* control = me->options_.control;
+      if (control == nullptr) {
+        res.status = 404;
+        return;
+      }
+      std::string_view op = what;
+      if (op == "/resume") control->resume();
+      if (op == "/step") control->step();
+      if (op == "/break" && !req.body.empty()) control->toggleBreak(req.body);
+      res.status = 204;
+    });
+  }
   srv.Get("/events", [me](const httplib::Request&, httplib::Response& res) {
     if (me->options_.feed == nullptr) {
       res.status = 404;
@@ -105,14 +122,14 @@ std::unique_ptr<MonitorServer> MonitorServer::start(ServerOptions options, std::
         "text/event-stream", [me, cursor](std::size_t, httplib::DataSink& sink) {
           if (me->stopping_) {
             // The last snapshot (the run's end), then the stream ends.
-            std::string last = eventText(me->options_.feed->since(*cursor));
+            std::string last = eventText(me->options_.feed->since(*cursor), nullptr);
             sink.write(last.data(), last.size());
             sink.done();
             return true;
           }
           MonitorFeed::Snapshot s = me->options_.feed->since(*cursor);
           *cursor = s.seq;
-          std::string text = eventText(s);
+          std::string text = eventText(s, me->options_.control);
           if (!sink.write(text.data(), text.size())) return false;  // the page went away
           std::this_thread::sleep_for(kTick);
           return true;

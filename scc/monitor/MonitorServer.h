@@ -4,6 +4,7 @@
 //   GET  /chart   the chart to draw (ChartJson.h)
 //   GET  /events  live: server-sent events, a snapshot of the feed every 100 ms
 //   POST /select  live: the state whose values the page shows (the body is its path)
+//   POST /resume, /step, /break   live: go on, step, set or take away a breakpoint (body: path)
 //   GET  /trace   replay: the trace file (JSON lines), which the page plays back itself
 // It listens on the address it is given (scc run makes that 127.0.0.1 unless told otherwise).
 #include <atomic>
@@ -11,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "scc/monitor/MonitorFeed.h"
 
@@ -20,11 +22,22 @@ class Server;
 
 namespace scc::monitor {
 
+// What the page may do to a live run: its breakpoints (scc/launch/Breakpoints.h).
+class RunControl {
+ public:
+  virtual ~RunControl() = default;
+  virtual void resume() = 0;
+  virtual void step() = 0;
+  virtual void toggleBreak(const std::string& state) = 0;
+  [[nodiscard]] virtual std::vector<std::string> breakStates() const = 0;
+};
+
 struct ServerOptions {
   std::string host = "127.0.0.1";
   int port = 0;                      // 0: any free port
   std::string chart;                 // chartJson()
   MonitorFeed* feed = nullptr;       // live
+  RunControl* control = nullptr;     // live, with breakpoints
   std::optional<std::string> trace;  // replay: the trace's text
 };
 

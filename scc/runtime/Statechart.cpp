@@ -6,6 +6,7 @@
 
 #include "scc/runtime/Conversions.h"
 #include "scc/runtime/Dispatch.h"
+#include "scc/runtime/EntryHook.h"
 #include "scc/runtime/StateLibrary.h"
 #include "scc/runtime/Trace.h"
 #include "scc/runtime/UserState.h"
@@ -149,6 +150,8 @@ RunResult Statechart::wait(std::optional<std::chrono::milliseconds> timeout) {
 }
 
 void Statechart::stop(RunResult::Outcome why) {
+  // An entry held at a breakpoint keeps its level's lock, which the stop needs.
+  if (entryHook_ != nullptr) entryHook_->release();
   DispatchState& ds = dispatchState();
   InsideChart inside(ds, this);  // for ~Statechart: it may drain below
   bool over = false;
@@ -502,6 +505,7 @@ bool Statechart::postToActiveSubstate(std::string_view name, EventParameters par
 // -------------------------------------------------------------------------
 
 void Statechart::enter(Instance& i, std::string& error, bool inputsProven) {
+  if (entryHook_ != nullptr) entryHook_->beforeEnter(i);
   // Only the thread that holds the parent's level enters a state: a plain increment will do.
   std::uint64_t g = i.generation.load(std::memory_order_relaxed) + 1;
   const StateSpec& spec = i.spec;

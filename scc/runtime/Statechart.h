@@ -30,6 +30,7 @@ namespace scc::runtime {
 
 class StateLibrary;
 class Trace;
+class EntryHook;
 class VisitRunner;
 
 struct RunResult {
@@ -78,6 +79,11 @@ class Statechart {
 
   void setTrace(Trace* trace) {
     trace_ = trace;
+    updatePlainPath();
+  }
+  // Breakpoints (EntryHook.h); set before the run starts.
+  void setEntryHook(EntryHook* hook) {
+    entryHook_ = hook;
     updatePlainPath();
   }
   void setDatafieldSource(const DatafieldSource* source) { datafields_ = source; }
@@ -187,13 +193,16 @@ class Statechart {
   std::vector<std::unique_ptr<StatechartContext>> contexts_;
   std::mutex contextsMutex_;
   Trace* trace_ = nullptr;
+  EntryHook* entryHook_ = nullptr;
   const DatafieldSource* datafields_ = nullptr;
   ConditionService* conditions_ = nullptr;
   RemoteStates* remote_ = nullptr;
   // No trace, no remote states: plain leaves take the short path. Cached for the hot path;
   // only the two setters change what it derives from.
   bool plainPath_ = true;
-  void updatePlainPath() { plainPath_ = trace_ == nullptr && remote_ == nullptr; }
+  void updatePlainPath() {
+    plainPath_ = trace_ == nullptr && remote_ == nullptr && entryHook_ == nullptr;
+  }
   StateLibrary* library_ = nullptr;
   std::function<void(const RunResult&)> onFinished_;
 

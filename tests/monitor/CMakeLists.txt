@@ -1,4 +1,4 @@
-# The live monitor (scc run --monitor) and the replay (scc monitor): the feed's sampling
+# The live monitor (scc run --monitor), breakpoints (--break) and the replay (scc monitor): the feed's sampling
 # (GoogleTest), the server over HTTP as a page reads it (Python), and the page itself in a
 # headless chromium (playwright-core; skipped without chromium, node and npm).
 add_executable(scc_monitor_tests MonitorFeedTest.cpp)
@@ -15,3 +15,7 @@ add_test(NAME monitor.browser
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run-browser-test.sh
                  $<TARGET_FILE:scc> ${monitor_group} ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(monitor.browser PROPERTIES LABELS monitor TIMEOUT 240 SKIP_RETURN_CODE 77)
+# scc run --break through a pty: pause, step, go on, paused time not counted, SIGINT while paused.
+add_test(NAME monitor.break-terminal
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/break-terminal.py $<TARGET_FILE:scc> ${monitor_group})
+set_tests_properties(monitor.break-terminal PROPERTIES LABELS monitor TIMEOUT 90)

@@ -1,6 +1,7 @@
 // The monitor's page in a real browser (Debian's chromium, headless, driven by playwright-core),
 // as a person would use it: the active state's box changes as the run goes on, a click shows a
-// state's values, the end of the run shows in the header; then the replay of the run's trace
+// state's values, a breakpoint set on the page pauses the run and a click resumes it, the end of
+// the run shows in the header; then the replay of the run's trace
 // steps and seeks. Screenshots (PNG) are kept in OUT_DIR as artifacts.
 //
 // usage: node monitor-page.mjs SCC GROUPFILE OUT_DIR
@@ -57,6 +58,19 @@ try {
   check(await activeBox(page, "Steps/First").count() === 0,
         "when Second is active, First is no longer outlined");
   await page.screenshot({ path: path.join(out, "monitor-second.png") });
+  // A breakpoint from the page: before Third is entered the run pauses, and a click goes on.
+  await page.locator('rect[data-path="Steps/Third"]').click({ position: { x: 4, y: 4 } });
+  await page.locator("#breakHere").check();
+  await page.locator("#pausebar.on", { hasText: "paused before Steps/Third" }).waitFor({ timeout: 5000 });
+  check(true, "a breakpoint set on the page pauses the run before Third");
+  await page.locator('rect[data-path="Steps/Third"].paused').waitFor({ timeout: 2000 });
+  await page.screenshot({ path: path.join(out, "monitor-paused.png") });
+  await new Promise((r) => setTimeout(r, 1500));
+  check(await activeBox(page, "Steps/Third").count() === 0 &&
+        await page.locator("#pausebar.on").count() === 1, "1.5 s later it is still paused");
+  await page.locator("#resume").click();
+  await activeBox(page, "Steps/Third").waitFor({ timeout: 5000 });
+  check(await page.locator("#pausebar.on").count() === 0, "continue: Third is entered, the bar goes");
   await page.locator("header.finished").waitFor({ timeout: 10000 });
   const status = await page.locator("#status").textContent();
   check(/ended: Done \(Success\)/.test(status), "the header shows how the run ended: " + status);

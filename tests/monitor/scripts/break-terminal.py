@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""scc run --break through a terminal (a pty), as a person would use it: the run pauses before
+the state, says so with its inputs, steps to the next state on "s", goes on on Enter; the time it
+was paused does not count against --timeout-ms nor a state's own timeout; SIGINT while paused stops the run at once (exit
+3); --break with a simulated robot is refused.
+
+usage: break-terminal.py SCC GROUPFILE
+"""
+import os
+import pty
+import select
+import signal
+import subprocess
+import sys
+import time
+
+scc, group = sys.argv[1:3]
+failures = []
+
+
+def check(ok, what):
+    print(("ok:   " if ok else "FAIL: ") + what)
+    if not ok:
+        failures.append(what)
+
+
+class Terminal:
+    def __init__(self, args):
+        self.master, slave = pty.openpty()
+        self.proc = subprocess.Popen(args, stdin=slave, stdout=slave, stderr=slave, close_fds=True)
+        os.close(slave)
+        self.seen = ""
+
+    def wait_for(self, text, timeout=10):
+        deadline = time.time() + timeout
+        while text not in self.seen and time.time() < deadline:
+            ready, _, _ = select.select([self.master], [], [], 0.1)
+            if ready:
+                try:
+                    self.seen += os.read(self.master, 4096).decode(errors="replace")
+                except OSError:
+                    break
+        return text in self.seen
+
+    def type(self, text):
+        os.write(self.master, text.encode())
+
+    def end(self, timeout=15):
+        try:
+            self.proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+        self.wait_for("\0", 0.3)  # what is left to read
+        os.close(self.master)
+        return self.proc.returncode
+
+
+# Steps: First, Second, Third each wait 1.2 s (3.6 s in all); paused 2 s before Second and for
+# the step to Third, with --timeout-ms 4500: it ends in Done all the same.
+t = Terminal([scc, "run", "--single-process", group, "Steps", "--break", "Second", "--timeout-ms", "4500"])
+start = time.time()
+check(t.wait_for("paused before entering Steps/Second"), "the run pauses before Second: " + t.seen[-300:])
+check(0.9 < time.time() - start < 4, "after First's 1.2 s")
+time.sleep(2)
+t.type("s\n")
+check(t.wait_for("paused before entering Steps/Third"), "s steps to the next state, Third")
+time.sleep(1)
+t.type("\n")
+code = t.end()
+check(code == 0 and "end state: Done" in t.seen, f"Enter goes on and the run ends in Done, exit {code}")
+total = time.time() - start
+check(total > 6, f"the pauses took their time ({total:.1f} s), beyond --timeout-ms 4500")
+
+# Patience's own 2 s timeout runs while Inner (1.2 s) and Later (1.2 s) do, and fires in Later.
+# Paused 2 s before Later, the statechart clock stands still: the timeout still has 0.8 s to go
+# when the run goes on (on wall time it would have fired during the pause).
+t = Terminal([scc, "run", "--single-process", group, "Patience", "--break", "Later"])
+check(t.wait_for("paused before entering Patience/Later"), "the run pauses before Later")
+time.sleep(2)
+t.type("\n")
+resumed = time.time()
+code = t.end()
+after = time.time() - resumed
+check(code == 0 and "event: TooLate" in t.seen, f"Patience ends by its timeout, exit {code}")
+check(0.5 < after < 1.6, f"its timeout fired {after:.2f} s after the run went on (0.8 s of its 2 s were left)")
+
+t = Terminal([scc, "run", "--single-process", group, "Steps", "--break", "Steps/First"])
+check(t.wait_for("paused before entering Steps/First"), "a path names the state too")
+t.proc.send_signal(signal.SIGINT)
+stopped = time.time()
+code = t.end()
+check(code == 3 and time.time() - stopped < 2, f"SIGINT while paused stops the run at once (exit {code})")
+
+bad = subprocess.run([scc, "run", "--robot", "/dev/null", group, "Steps", "--break", "Second"],
+                     capture_output=True, text=True)
+check(bad.returncode == 2 and "simulated robot" in bad.stderr, "--break with a robot is refused: " + bad.stderr.strip())
+
+print(f"{len(failures)} failed")
+sys.exit(1 if failures else 0)
