@@ -2,12 +2,12 @@
 // trace (scc run --trace) at any speed; the chart comes from the group, as in the run.
 #include <signal.h>
 
-#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "scc/launch/MonitorRun.h"
+#include "scc/launch/TopGroup.h"
 #include "scc/monitor/ChartJson.h"
 #include "scc/monitor/MonitorServer.h"
 #include "scc/support/Files.h"
@@ -15,7 +15,6 @@
 #include "tools/Session.h"
 
 namespace scc::tools {
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -60,26 +59,23 @@ int runMonitor(const MonitorOptions& options) {
   if (!readTrace(options.trace, *text, traced, error)) return usageError(error);
   std::string stateName = options.state.value_or(traced.substr(0, traced.find('/')));
 
+  // The group as scc run loads it (package path, checks), without its plugins.
   Session session(options.diagnostics);
-  std::error_code ec;
-  if (!fs::is_regular_file(options.groupFile, ec))
-    return usageError("'" + options.groupFile + "' is not a group file");
-  session.setUpPackagePath(options.paths, {resolve::packageRootOf(options.groupFile)});
-  session.workspace.load();
-  const model::Group* group = nullptr;
-  for (const auto& g : session.workspace.groups()) {
-    if (fs::equivalent(g->file, options.groupFile, ec)) group = g.get();
+  launch::TopGroupRequest request{.who = "scc monitor",
+                                  .groupFile = options.groupFile,
+                                  .paths = options.paths,
+                                  .loadPlugins = false};
+  launch::TopGroup loaded;
+  if (auto failure = launch::loadTopGroup(
+          session.workspace, request, [&] { return session.finish() == kExitOk; }, loaded)) {
+    return failure->message.empty() ? failure->status : usageError(failure->message);
   }
-  if (group == nullptr) {
-    if (session.finish() != kExitOk) return kExitDiagnostics;
-    return usageError("'" + options.groupFile + "' is not a statechart group file");
-  }
+  const model::Group* group = loaded.group;
   const model::StateEntry* entry = group->findStateByName(stateName);
   if (entry == nullptr || !entry->state) {
     return usageError("group '" + group->name + "' has no state '" + stateName +
                       "' (the trace's top state); name the state after the group file");
   }
-  if (session.finish() != kExitOk) return kExitDiagnostics;
 
   monitor::ServerOptions server;
   server.host = where->host;
