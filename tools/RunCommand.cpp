@@ -262,8 +262,16 @@ std::unique_ptr<launch::MonitorRun> startMonitor(const RunOptions& options,
 
 // Where a paused run says so, and how it goes on again.
 void listenToBreakpoints(launch::Breakpoints& breaks, launch::RunSignals& signals,
-                         launch::MonitorRun* monitor) {
+                         launch::MonitorRun* monitor, launch::SimRun* sim) {
   launch::Breakpoints::Listener listener;
+  if (sim != nullptr) {
+    listener.time = [sim](bool stand) {
+      if (stand)
+        sim->pause();
+      else
+        sim->resume();
+    };
+  }
   listener.paused = [monitor](const std::string& path, const std::string& inputs) {
     std::cerr << "scc run: paused before entering " << path << ", inputs " << inputs
               << "; Enter goes on, s and Enter steps to the next state" << std::endl;
@@ -342,16 +350,15 @@ int runRun(const RunOptions& options) {
     trace = std::make_unique<runtime::Trace>(*options.trace, program);
     if (!trace->ok()) return usageError("cannot write the trace to '" + *options.trace + "'");
   }
-  // Breakpoints pause the statechart clock, which a simulated robot owns: not with one (yet).
+  // Breakpoints stop the statechart clock; a simulated robot's clock is the simulation's, which
+  // then stands still itself (listenToBreakpoints).
   const bool simulated = options.scene || options.robot || options.scenario;
-  if (!options.breaks.empty() && simulated) {
-    return usageError(
-        "--break does not work with a simulated robot yet: its time would go on while the chart "
-        "is paused");
-  }
   std::unique_ptr<launch::Breakpoints> breaks;
-  if (!options.breaks.empty() || (options.monitor && !simulated))
-    breaks = std::make_unique<launch::Breakpoints>(launch::splitBreakStates(options.breaks));
+  if (!options.breaks.empty() || options.monitor) {
+    breaks = std::make_unique<launch::Breakpoints>(
+        launch::splitBreakStates(options.breaks),
+        simulated ? launch::Breakpoints::Time::External : launch::Breakpoints::Time::Wall);
+  }
   std::unique_ptr<launch::MonitorRun> monitor;
   if (options.monitor) {
     monitor = startMonitor(options, session.workspace, *top.group, breaks.get(), error);
@@ -388,7 +395,7 @@ int runRun(const RunOptions& options) {
   if (sim) sim->attach(chart);
   chart.setTrace(trace.get());
   if (breaks) {
-    listenToBreakpoints(*breaks, signals, monitor.get());
+    listenToBreakpoints(*breaks, signals, monitor.get(), sim.get());
     chart.setEntryHook(breaks.get());
     if (!options.breaks.empty()) readBreakCommands(*breaks);
   }

@@ -39,13 +39,14 @@ std::vector<std::string> splitBreakStates(const std::vector<std::string>& option
   return out;
 }
 
-Breakpoints::Breakpoints(std::vector<std::string> states) : states_(states.begin(), states.end()) {
+Breakpoints::Breakpoints(std::vector<std::string> states, Time time)
+    : time_(time), states_(states.begin(), states.end()) {
   updateArmed();
-  runtime::setStatechartClock([this] { return clockNow(); });
+  if (time_ == Time::Wall) runtime::setStatechartClock([this] { return clockNow(); });
 }
 
 Breakpoints::~Breakpoints() {
-  runtime::setStatechartClock({});
+  if (time_ == Time::Wall) runtime::setStatechartClock({});
 }
 
 std::chrono::nanoseconds Breakpoints::clockNow() const {
@@ -79,6 +80,7 @@ void Breakpoints::beforeEnter(const runtime::Instance& i) {
   if (held_++ == 0) {
     paused_ = true;
     pausedAt_ = std::chrono::steady_clock::now();
+    if (listener_.time) listener_.time(true);
   }
   std::uint64_t mine = resumes_;
   Listener listener = listener_;
@@ -89,6 +91,7 @@ void Breakpoints::beforeEnter(const runtime::Instance& i) {
   if (--held_ > 0) return;
   pausedTotal_ += std::chrono::steady_clock::now() - pausedAt_;
   paused_ = false;
+  if (listener_.time) listener_.time(false);
   if (released_) return;  // the run is being stopped: nothing goes on
   listener = listener_;
   lock.unlock();

@@ -3,8 +3,9 @@
 // enters a matching state (a path as in the trace, "Top/Sub/Leaf", or its last part "Leaf"),
 // says where it is and what inputs the state would get, and goes on (or steps to the next
 // entry, whatever its state) when told, from the terminal or the page. While it is paused the
-// statechart clock stands still (timeouts, the Wait state, run() deadlines) and so does
-// --timeout-ms's deadline: paused time counts against nothing.
+// statechart clock stands still (timeouts, the Wait state, run() deadlines; with a simulated
+// robot the simulation itself, whose time that clock is) and so does --timeout-ms's deadline:
+// paused time counts against nothing.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -26,10 +27,17 @@ class Breakpoints : public runtime::EntryHook {
     std::function<void(const std::string& path, const std::string& inputs)> paused;
     // The run goes on (every held entry let go).
     std::function<void()> resumed;
+    // With Time::External: the time source is to stand still (true) or go on (false). Called
+    // once as the first entry is held and once as the last is let go (also when the run is
+    // stopped while paused), under the breakpoints' lock: it must not call back into them.
+    std::function<void(bool stand)> time;
   };
-  // Installs the pausable statechart clock (StatechartClock.h); the destructor restores wall
-  // time. Only on wall time: a simulated robot's clock is the simulation's.
-  explicit Breakpoints(std::vector<std::string> states);
+  enum class Time {
+    Wall,      // installs a pausable wall clock as the statechart clock (StatechartClock.h)
+    External,  // the statechart clock is another's (a simulated robot's): Listener::time
+  };
+  // With Time::Wall the destructor restores the plain wall clock.
+  explicit Breakpoints(std::vector<std::string> states, Time time = Time::Wall);
   ~Breakpoints() override;
   Breakpoints(const Breakpoints&) = delete;
   Breakpoints& operator=(const Breakpoints&) = delete;
@@ -54,6 +62,7 @@ class Breakpoints : public runtime::EntryHook {
   // Whether any entry may pause (a breakpoint set, or a step asked): read without the lock on
   // every entry, so that a run with none pays one load per state.
   std::atomic<bool> armed_{false};
+  Time time_;
   void updateArmed() { armed_.store(!released_ && (stepping_ || !states_.empty())); }
   mutable std::mutex mutex_;
   std::condition_variable go_;

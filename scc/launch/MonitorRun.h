@@ -29,8 +29,8 @@ bool isLoopback(const std::string& host);
 
 class MonitorRun {
  public:
-  // The monitor of `state` of `group`, with the page's breakpoints in `breaks` when there are
-  // (not with a simulated robot); nullptr and `error` set when it cannot listen.
+  // The monitor of `state` of `group`, with the page's breakpoints in `breaks` when there are;
+  // nullptr and `error` set when it cannot listen.
   static std::unique_ptr<MonitorRun> start(const resolve::Workspace& ws, const model::Group& group,
                                            const model::State& state, const ListenAddress& where,
                                            Breakpoints* breaks, std::string& error);

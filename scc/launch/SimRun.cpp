@@ -82,6 +82,8 @@ class OdeSimRun : public SimRun {
     chart.setConditionService(&session_->conditions());
     chart.setDatafieldSource(&session_->conditions());
   }
+  void pause() override { session_->simulation().pause(); }
+  void resume() override { session_->simulation().resume(); }
   void stop() override {
     runtime::setStatechartClock({});  // wall time again before the simulated time stops
     session_->stop();

@@ -40,6 +40,10 @@ class SimRun {
   // For --sim-offerers: publishes the simulated time to the processes started from here on
   // (runtime/SharedClock.h), so that their timeouts run on it too. False with `error` set.
   virtual bool shareClock(std::string& error) = 0;
+  // A breakpoint holds the chart: the simulated time (the statechart clock) stands still, and
+  // the robot with it; resume() steps on from where it stood.
+  virtual void pause() = 0;
+  virtual void resume() = 0;
   // After the run: stops the simulation (reporting a physics error on stderr).
   virtual void stop() = 0;
   // Prints the robot's joints and the objects' positions, after the result.

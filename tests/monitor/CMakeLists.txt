@@ -15,7 +15,14 @@ add_test(NAME monitor.browser
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run-browser-test.sh
                  $<TARGET_FILE:scc> ${monitor_group} ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(monitor.browser PROPERTIES LABELS monitor TIMEOUT 240 SKIP_RETURN_CODE 77)
-# scc run --break through a pty: pause, step, go on, paused time not counted, SIGINT while paused.
+# scc run --break through a pty: pause, step, go on, paused time not counted, SIGINT while paused,
+# and on a simulated robot (the simulation stands still; "none" in a build without it).
+if(SCC_WITH_SIM)
+  set(monitor_robot ${PROJECT_SOURCE_DIR}/examples/robots/youbot.urdf)
+else()
+  set(monitor_robot none)
+endif()
 add_test(NAME monitor.break-terminal
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/break-terminal.py $<TARGET_FILE:scc> ${monitor_group})
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/break-terminal.py $<TARGET_FILE:scc> ${monitor_group}
+                 ${monitor_robot})
 set_tests_properties(monitor.break-terminal PROPERTIES LABELS monitor TIMEOUT 90)

@@ -2,10 +2,11 @@
 """scc run --break through a terminal (a pty), as a person would use it: the run pauses before
 the state, says so with its inputs, steps to the next state on "s", goes on on Enter; the time it
 was paused does not count against --timeout-ms nor a state's own timeout; SIGINT while paused stops the run at once (exit
-3); --break with a simulated robot is refused.
+3); with a simulated robot the simulation stands still while paused.
 
-usage: break-terminal.py SCC GROUPFILE
+usage: break-terminal.py SCC GROUPFILE ROBOT.urdf
 """
+import json
 import os
 import pty
 import select
@@ -14,7 +15,7 @@ import subprocess
 import sys
 import time
 
-scc, group = sys.argv[1:3]
+scc, group, robot = sys.argv[1:4]
 failures = []
 
 
@@ -92,9 +93,35 @@ stopped = time.time()
 code = t.end()
 check(code == 3 and time.time() - stopped < 2, f"SIGINT while paused stops the run at once (exit {code})")
 
-bad = subprocess.run([scc, "run", "--robot", "/dev/null", group, "Steps", "--break", "Second"],
-                     capture_output=True, text=True)
-check(bad.returncode == 2 and "simulated robot" in bad.stderr, "--break with a robot is refused: " + bad.stderr.strip())
+# On a simulated robot the statechart clock is the simulation's: a pause stops the simulation,
+# so Patience's timeout still fires 0.8 s after the run goes on, and the simulated time at the
+# end is the 2 s of the timeout, not the wall time with the pause.
+result = os.path.join(os.environ.get("TMPDIR", "/tmp"), f"break-sim-{os.getpid()}.json")
+if robot == "none":
+    print("note: built without the simulation: the simulated run is left out")
+else:
+    t = Terminal([scc, "run", "--robot", robot, "--sim-speed", "1", group, "Patience", "--break", "Later",
+                  "--result", result])
+    start = time.time()
+    check(t.wait_for("paused before entering Patience/Later"), "a simulated run pauses before Later: " + t.seen[-300:])
+    time.sleep(2)
+    t.type("\n")
+    resumed = time.time()
+    code = t.end()
+    after = time.time() - resumed
+    check(code == 0 and "event: TooLate" in t.seen, f"the simulated Patience ends by its timeout, exit {code}")
+    check(0.5 < after < 1.6, f"its timeout fired {after:.2f} s after the run went on (simulated time stood still)")
+    try:
+        with open(result) as f:
+            sim_time = json.load(f)["sim"]["time"]
+        os.unlink(result)
+    except (OSError, KeyError, ValueError) as e:
+        sim_time = None
+        check(False, f"the result names the simulated time: {e}")
+    wall = time.time() - start
+    if sim_time is not None:
+        check(1.9 < sim_time < 2.5 and wall > 3.5,
+              f"simulated time at the end {sim_time:.3f} s (the 2 s timeout), wall {wall:.1f} s with the pause")
 
 print(f"{len(failures)} failed")
 sys.exit(1 if failures else 0)
