@@ -57,6 +57,12 @@ void MonitorFeed::entered(const std::string& path) {
 void MonitorFeed::left(const std::string& path) {
   SpinGuard guard(activeLock_);
   active_.erase(path);
+  if (!remote_.empty()) remote_.erase(path);
+}
+
+void MonitorFeed::remoteActive(const std::string& path, std::vector<std::string> active) {
+  SpinGuard guard(activeLock_);
+  if (active_.contains(path)) remote_[path] = std::move(active);  // else: left meanwhile
 }
 
 bool MonitorFeed::wantsRecord(std::string_view kind, std::string_view path) {
@@ -107,6 +113,10 @@ MonitorFeed::Snapshot MonitorFeed::since(std::uint64_t seq) const {
     {
       SpinGuard guard(activeLock_);
       out.active.assign(active_.begin(), active_.end());
+      for (const auto& [path, active] : remote_) {
+        for (const std::string& p : active)
+          if (p != path) out.active.push_back(p);
+      }
     }
     out.skipped = skipped_.load(std::memory_order_relaxed);
     out.finished = finished_;

@@ -1,6 +1,7 @@
 #pragma once
 // What scc run --monitor shows, as the chart's threads report it (runtime::TraceTap): the
-// states active now, always exact, and a sample of the trace's records (transitions, events,
+// states active now, always exact (with those of remote visits, as their offerers report them
+// every 100 ms), and a sample of the trace's records (transitions, events,
 // the values of states), at most `recordsPerSecond` of them so that a chart that loops a
 // million times a second stays fast. The chart never waits for a page: whether a record is
 // taken is an atomic decrement (a thread of the feed refills the allowance every 10 ms, so the
@@ -15,6 +16,7 @@
 #include <string>
 #include <string_view>
 #include <thread>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -38,6 +40,8 @@ class MonitorFeed : public runtime::TraceTap {
   void left(const std::string& path) override;
   bool wantsRecord(std::string_view kind, std::string_view path) override;
   void record(std::string line) override;
+  // The states a remote visit has active, under the remote state's path; shown while it is.
+  void remoteActive(const std::string& path, std::vector<std::string> active) override;
 
   // The state whose values the page shows: its records are taken beyond the sample's rate.
   void select(std::string path);
@@ -76,7 +80,8 @@ class MonitorFeed : public runtime::TraceTap {
   Options options_;
   mutable std::atomic<bool> activeLock_{false};
   std::unordered_set<std::string> active_;
-  mutable std::mutex mutex_;         // the records and the end
+  std::unordered_map<std::string, std::vector<std::string>> remote_;  // by the remote state's path
+  mutable std::mutex mutex_;                                          // the records and the end
   std::deque<std::string> records_;  // the newest `keep`; the last has number seq_
   std::uint64_t seq_ = 0;
   std::string finished_;

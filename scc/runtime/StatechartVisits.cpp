@@ -26,12 +26,25 @@ void Statechart::visitRemote(Instance& i, std::uint64_t g, RemoteStates& via,
   i.remote.store(true, std::memory_order_relaxed);
   i.remoteDone.store(false, std::memory_order_relaxed);
   i.remoteVia = &via;
-  i.remoteHandle =
-      via.enter(group, state, inputs,
-                [this, &i, g](const std::string& event, RemoteStates::Parameters outputs,
-                              const std::string& reason) {
-                  remoteFinished(i, g, event, std::move(outputs), reason);
-                });
+  auto done = [this, &i, g](const std::string& event, RemoteStates::Parameters outputs,
+                            const std::string& reason) {
+    remoteFinished(i, g, event, std::move(outputs), reason);
+  };
+  TraceTap* tap = trace_ != nullptr ? trace_->tap() : nullptr;
+  if (tap == nullptr) {
+    i.remoteHandle = via.enter(group, state, inputs, std::move(done));
+    return;
+  }
+  // A live view follows the visit: its paths ("Target/Sub") under this state's ("Top/Remote/Sub").
+  i.remoteHandle = via.enterWatched(
+      group, state, inputs, std::move(done), [tap, &i, g](std::vector<std::string> active) {
+        if (!i.isVisit(g)) return;  // a late report of a visit that is over
+        for (std::string& p : active) {
+          std::size_t slash = p.find('/');
+          p = slash == std::string::npos ? i.path : i.path + p.substr(slash);
+        }
+        tap->remoteActive(i.path, std::move(active));
+      });
 }
 
 // A DynamicRemoteState (paper 3.3.8): its inputs name the target (proxyName, stateName); the

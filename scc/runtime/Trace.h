@@ -27,6 +27,7 @@ class Trace {
   [[nodiscard]] bool ok() const { return file_ != nullptr; }
   // A live view, told beside the file (TraceTap.h). Set before the run starts.
   void setTap(TraceTap* tap) { tap_ = tap; }
+  [[nodiscard]] TraceTap* tap() const { return tap_; }
 
   void eventSent(const Event& e);
   void eventProcessed(const Event& e, std::string_view parentPath);

@@ -4,6 +4,7 @@
 // and never waits for a reader.
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace scc::runtime {
 
@@ -19,6 +20,10 @@ class TraceTap {
   virtual bool wantsRecord(std::string_view kind, std::string_view path) = 0;
   // The record, one JSON object as in the trace file.
   virtual void record(std::string line) = 0;
+  // What the visit of the remote (or dynamic) state at `path` has active in its own chart
+  // ("Target/Sub", the visited state first), each time it changes; forgotten when `path` is
+  // left. A tap that does not follow visits ignores it.
+  virtual void remoteActive(const std::string& /*path*/, std::vector<std::string> /*active*/) {}
 };
 
 }  // namespace scc::runtime

@@ -1,8 +1,11 @@
 #include "scc/runtime/VisitRunner.h"
 
+#include <set>
+
 #include "scc/runtime/Dispatch.h"
 #include "scc/runtime/StateLibrary.h"
 #include "scc/runtime/Statechart.h"
+#include "scc/runtime/Trace.h"
 
 namespace scc::runtime {
 
@@ -10,6 +13,47 @@ namespace {
 // How long an ended chart waits before it is destroyed: the thread that reported its end
 // returns through a few more instructions of the chart's code after the report.
 constexpr auto kGrace = std::chrono::milliseconds(20);
+
+// A watched visit's states: its own, and those its own remote visits report, told as one list
+// on every change. Under one lock, so that reports from parallel states arrive in order.
+class ProgressTap : public TraceTap {
+ public:
+  explicit ProgressTap(RemoteStates::Progress progress) : progress_(std::move(progress)) {}
+  void entered(const std::string& path) override {
+    std::lock_guard lock(mutex_);
+    own_.insert(path);
+    report();
+  }
+  void left(const std::string& path) override {
+    std::lock_guard lock(mutex_);
+    own_.erase(path);
+    remote_.erase(path);
+    report();
+  }
+  bool wantsRecord(std::string_view /*kind*/, std::string_view /*path*/) override { return false; }
+  void record(std::string /*line*/) override {}
+  void remoteActive(const std::string& path, std::vector<std::string> active) override {
+    std::lock_guard lock(mutex_);
+    if (!own_.contains(path)) return;  // left meanwhile
+    remote_[path] = std::move(active);
+    report();
+  }
+
+ private:
+  void report() {
+    std::vector<std::string> all(own_.begin(), own_.end());
+    for (const auto& [path, active] : remote_) {
+      for (const std::string& p : active)
+        if (p != path) all.push_back(p);  // the remote state itself is one of own_
+    }
+    progress_(std::move(all));
+  }
+  RemoteStates::Progress progress_;
+  std::mutex mutex_;
+  std::set<std::string> own_;
+  std::map<std::string, std::vector<std::string>> remote_;
+};
+
 }  // namespace
 
 VisitRunner::VisitRunner(StateLibrary& library, const ComponentDirectory* components)
@@ -27,6 +71,12 @@ VisitRunner::~VisitRunner() {
 
 std::uint64_t VisitRunner::enter(const std::string& group, const std::string& state,
                                  const Parameters& inputs, Done done) {
+  return enterWatched(group, state, inputs, std::move(done), {});
+}
+
+std::uint64_t VisitRunner::enterWatched(const std::string& group, const std::string& state,
+                                        const Parameters& inputs, Done done,
+                                        const Progress& progress) {
   auto program = library_.program(group, state);
   std::uint64_t handle = 0;
   auto visit = std::make_shared<Visit>();
@@ -41,6 +91,12 @@ std::uint64_t VisitRunner::enter(const std::string& group, const std::string& st
   visit->chart = std::make_unique<Statechart>(*program, components_);
   visit->done = std::move(done);
   Statechart& chart = *visit->chart;
+  if (progress) {
+    visit->tap = std::make_unique<ProgressTap>(progress);
+    visit->trace = std::make_unique<Trace>(chart.program());
+    visit->trace->setTap(visit->tap.get());
+    chart.setTrace(visit->trace.get());
+  }
   chart.setRemoteStates(remote_);
   if (conditions_ != nullptr) chart.setConditionService(conditions_);
   chart.setStateLibrary(&library_);

@@ -22,6 +22,8 @@ namespace scc::runtime {
 class ConditionService;
 class Statechart;
 class StateLibrary;
+class Trace;
+class TraceTap;
 struct RunResult;
 
 class VisitRunner : public RemoteStates {
@@ -40,6 +42,11 @@ class VisitRunner : public RemoteStates {
   [[nodiscard]] bool isRemote(const std::string& /*group*/) const override { return false; }
   std::uint64_t enter(const std::string& group, const std::string& state, const Parameters& inputs,
                       Done done) override;
+  // The visit's chart reports what it has active (its own states and those of its remote
+  // visits) to `progress` on every change, in order.
+  std::uint64_t enterWatched(const std::string& group, const std::string& state,
+                             const Parameters& inputs, Done done,
+                             const Progress& progress) override;
   void breakVisit(std::uint64_t handle) override;
 
   // Posts `event` to the visit's top state as if its active substate raised it (events sent
@@ -52,6 +59,10 @@ class VisitRunner : public RemoteStates {
 
  private:
   struct Visit {
+    // A watched visit's trace with no file, and the tap that tells the progress (VisitRunner.cpp);
+    // before the chart, which uses them until it is destroyed.
+    std::unique_ptr<TraceTap> tap;
+    std::unique_ptr<Trace> trace;
     std::unique_ptr<Statechart> chart;
     Done done;
     // A visit entered from inside another chart's processing starts on the pool; a break that

@@ -21,7 +21,7 @@ endforeach()
 set_source_files_properties(${generated_sources} PROPERTIES COMPILE_OPTIONS "-w")
 
 scc_library(scc_wire
-  SOURCES ${generated_sources} IceValues.cpp IceSetup.cpp RunSecret.cpp IceRemoteStates.cpp OffererServant.cpp LocalLocator.cpp
+  SOURCES ${generated_sources} IceValues.cpp IceSetup.cpp RunSecret.cpp IceRemoteStates.cpp OffererServant.cpp VisitProgress.cpp LocalLocator.cpp
           OffererLauncher.cpp IceComponents.cpp ComponentWire.cpp ComponentKinds.cpp ComponentServer.cpp
           IceKinematicUnit.cpp IceHandUnit.cpp IcePlatformUnit.cpp IceTCPControlUnit.cpp IceRobotStateComponent.cpp
           IceObservers.cpp IceConditions.cpp

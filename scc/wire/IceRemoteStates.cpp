@@ -17,6 +17,10 @@ class CallbackServant : public VisitCallback {
     std::shared_lock lock(life_->mutex);
     if (life_->alive) owner_.finished(visit, event, outputs, reason);
   }
+  void progress(long long visit, Ice::StringSeq active, const Ice::Current&) override {
+    std::shared_lock lock(life_->mutex);
+    if (life_->alive) owner_.progress(visit, std::move(active));
+  }
 
  private:
   IceRemoteStates& owner_;
@@ -112,6 +116,12 @@ std::shared_ptr<RemoteStateOffererPrx> IceRemoteStates::proxyFor(const std::stri
 
 std::uint64_t IceRemoteStates::enter(const std::string& group, const std::string& state,
                                      const Parameters& inputs, Done done) {
+  return enterWatched(group, state, inputs, std::move(done), {});
+}
+
+std::uint64_t IceRemoteStates::enterWatched(const std::string& group, const std::string& state,
+                                            const Parameters& inputs, Done done,
+                                            const Progress& progress) {
   std::uint64_t handle = 0;
   Params encoded = encodeParams(inputs);
   auto tooLarge = overMessageLimit(encoded, *communicator_,
@@ -119,8 +129,11 @@ std::uint64_t IceRemoteStates::enter(const std::string& group, const std::string
   {
     std::lock_guard lock(mutex_);
     handle = ++next_;
-    visits_.emplace(handle, Visit{group, state, std::move(encoded), std::move(done), nullptr,
-                                  std::chrono::steady_clock::now() + reconnectTimeout_});
+    auto it = visits_
+                  .emplace(handle, Visit{group, state, std::move(encoded), std::move(done), nullptr,
+                                         std::chrono::steady_clock::now() + reconnectTimeout_})
+                  .first;
+    it->second.progress = progress;
   }
   if (tooLarge) {
     // Not from inside enter(): the caller is still entering the state.
@@ -185,6 +198,7 @@ void IceRemoteStates::sendEnter(std::uint64_t handle,
   std::string group, state;
   Params inputs;
   bool watch = false;
+  Ice::optional<bool> progress;
   {
     std::lock_guard lock(mutex_);
     auto it = visits_.find(handle);
@@ -193,6 +207,7 @@ void IceRemoteStates::sendEnter(std::uint64_t handle,
     group = it->second.group;
     state = it->second.state;
     inputs = it->second.inputs;
+    if (it->second.progress) progress = true;
     watch = watched_.insert(connection.get()).second;
   }
   if (watch) {
@@ -202,7 +217,7 @@ void IceRemoteStates::sendEnter(std::uint64_t handle,
   }
   proxyFor(group)
       ->ice_fixed(connection)
-      ->enterAsync(static_cast<std::int64_t>(handle), state, inputs, callback_,
+      ->enterAsync(static_cast<std::int64_t>(handle), state, inputs, callback_, progress,
                    guarded([this, handle, connection] {
                      std::lock_guard lock(mutex_);
                      auto it = visits_.find(handle);
@@ -294,6 +309,17 @@ void IceRemoteStates::finished(long long visit, const std::string& event, const 
     return;
   }
   end(static_cast<std::uint64_t>(visit), event, std::move(values), reason);
+}
+
+void IceRemoteStates::progress(long long visit, std::vector<std::string> active) {
+  Progress tell;
+  {
+    std::lock_guard lock(mutex_);
+    auto it = visits_.find(static_cast<std::uint64_t>(visit));
+    if (it == visits_.end()) return;  // over: a report that crossed the end
+    tell = it->second.progress;
+  }
+  if (tell) tell(std::move(active));
 }
 
 void IceRemoteStates::end(std::uint64_t handle, const std::string& event, Parameters outputs,

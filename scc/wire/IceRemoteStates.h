@@ -41,6 +41,10 @@ class IceRemoteStates : public runtime::RemoteStates {
   }
   std::uint64_t enter(const std::string& group, const std::string& state, const Parameters& inputs,
                       Done done) override;
+  // The offerer is asked to report the visit's active states (progress()).
+  std::uint64_t enterWatched(const std::string& group, const std::string& state,
+                             const Parameters& inputs, Done done,
+                             const Progress& progress) override;
   void breakVisit(std::uint64_t handle) override;
   // Sends an event to a remote instance (its top state, as raised by its active substate).
   // False if the visit is over here; the offerer drops it if it is over there.
@@ -56,6 +60,7 @@ class IceRemoteStates : public runtime::RemoteStates {
   // Called by the callback servant.
   void finished(long long visit, const std::string& event, const Params& outputs,
                 const std::string& reason);
+  void progress(long long visit, std::vector<std::string> active);
 
  private:
   struct Visit {
@@ -67,6 +72,7 @@ class IceRemoteStates : public runtime::RemoteStates {
     std::chrono::steady_clock::time_point deadline;
     bool acknowledged = false;  // the offerer answered the entry
     bool resent = false;        // sent again after a lost connection (sendAgain)
+    Progress progress;          // set for a watched visit
   };
   void attempt(std::uint64_t handle);
   void getConnection(const std::shared_ptr<RemoteStateOffererPrx>& prx, std::uint64_t handle,

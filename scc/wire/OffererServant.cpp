@@ -11,7 +11,7 @@ OffererServant::OffererServant(std::string group, std::vector<std::string> publi
     : group_(std::move(group)), states_(std::move(publicStates)), runner_(runner) {}
 
 void OffererServant::enter(long long visit, std::string state, Params inputs,
-                           std::shared_ptr<VisitCallbackPrx> callback,
+                           std::shared_ptr<VisitCallbackPrx> callback, Ice::optional<bool> watch,
                            const Ice::Current& current) {
   Ice::Connection* con = current.con.get();
   // A caller that does not say where the end goes, or that reuses the id of a visit it still
@@ -52,7 +52,9 @@ void OffererServant::enter(long long visit, std::string state, Params inputs,
     done("Failure", {}, "state '" + group_ + "::" + state + "': bad input: " + error);
     return;
   }
-  std::uint64_t handle = runner_.enter(group_, state, values, done);
+  std::uint64_t handle = watch.value_or(false) ? runner_.enterWatched(group_, state, values, done,
+                                                                      progress_.watch(reply, visit))
+                                               : runner_.enter(group_, state, values, done);
   bool breakNow = false;
   {
     std::lock_guard lock(mutex_);

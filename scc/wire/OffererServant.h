@@ -17,6 +17,7 @@
 
 #include "scc/runtime/VisitRunner.h"
 #include "scc/wire/RemoteStateOfferer.h"
+#include "scc/wire/VisitProgress.h"
 
 namespace scc::wire {
 
@@ -28,7 +29,8 @@ class OffererServant : public RemoteStateOfferer {
   std::string groupName(const Ice::Current&) override { return group_; }
   Ice::StringSeq publicStates(const Ice::Current&) override { return states_; }
   void enter(long long visit, std::string state, Params inputs,
-             std::shared_ptr<VisitCallbackPrx> callback, const Ice::Current& current) override;
+             std::shared_ptr<VisitCallbackPrx> callback, Ice::optional<bool> watch,
+             const Ice::Current& current) override;
   void breakVisit(long long visit, const Ice::Current& current) override;
   bool sendEvent(long long visit, std::string event, Params params,
                  const Ice::Current& current) override;
@@ -59,6 +61,7 @@ class OffererServant : public RemoteStateOfferer {
   std::condition_variable resumed_;
   bool suspended_ = false;
   std::map<Ice::Connection*, Caller> callers_;
+  VisitProgress progress_;  // last: its thread stops first
 };
 
 }  // namespace scc::wire

@@ -26,6 +26,10 @@ module wire
     {
         // The visit ended with `event` (an end state's event, or "Failure" with a reason).
         void finished(long visit, string event, Params outputs, string reason);
+        // A watched visit's active states ("Target/Sub/Leaf", the visited state first), sent
+        // when they changed, at most every 100 ms (for scc run --monitor). One may arrive after
+        // finished(): the visit is over then, and it is dropped.
+        void progress(long visit, Ice::StringSeq active);
     }
 
     interface RemoteStateOfferer
@@ -35,7 +39,9 @@ module wire
         // Starts a visit of `state`; `visit` is the caller's id for it (finished() names it,
         // and it may arrive before this call returns). The callback is reached over the
         // connection this call came on; when that connection goes, its visits are broken.
-        void enter(long visit, string state, Params inputs, VisitCallback* callback);
+        // With `watch` set, the callback is told of the visit's active states (progress()).
+        void enter(long visit, string state, Params inputs, VisitCallback* callback,
+                   optional(1) bool watch);
         // The caller left the parent: break the visit there (its onBreak runs).
         void breakVisit(long visit);
         // An event for the visit's top state, as raised by its active substate; false if the

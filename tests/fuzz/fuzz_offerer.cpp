@@ -355,6 +355,8 @@ class Recorder : public scc::wire::VisitCallback {
     }
     changed_.notify_all();
   }
+  void progress(long long /*visit*/, Ice::StringSeq /*active*/,
+                const Ice::Current& /*current*/) override {}
   std::vector<Reply> take() {
     std::lock_guard lock(mutex_);
     std::vector<Reply> out(replies_.begin(), replies_.end());
@@ -610,7 +612,7 @@ class Input {
     std::size_t before = p_.runner.activeVisits();
     std::string refused;
     try {
-      servant_->enter(visit, state, inputs, callback, cur);
+      servant_->enter(visit, state, inputs, callback, Ice::nullopt, cur);
     } catch (const Ice::UnknownException& e) {
       refused = e.unknown.empty() ? "refused" : e.unknown;
     }

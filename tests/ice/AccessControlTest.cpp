@@ -153,6 +153,8 @@ class Ends : public wire::VisitCallback {
  public:
   void finished(long long /*visit*/, std::string /*event*/, wire::Params /*outputs*/,
                 std::string /*reason*/, const Ice::Current& /*current*/) override {}
+  void progress(long long /*visit*/, Ice::StringSeq /*active*/,
+                const Ice::Current& /*current*/) override {}
 };
 
 // A caller with the secret that breaks the protocol (found by tests/fuzz/fuzz_offerer): each
@@ -167,7 +169,7 @@ TEST_F(IceAccessControl, ACallerThatBreaksTheProtocolIsRefusedAndTheOffererServe
   };
 
   // An enter without a callback (it crashed the offerer).
-  EXPECT_THROW(offerer_->enter(1, "Hold", hold(tmp_.file("a")), nullptr, withSecret_),
+  EXPECT_THROW(offerer_->enter(1, "Hold", hold(tmp_.file("a")), nullptr, Ice::nullopt, withSecret_),
                Ice::UnknownException);
   // An echo reply over Ice.MessageSizeMax (256 MiB) is refused before it is made.
   EXPECT_THROW(offerer_->echo({}, 300 << 20, withSecret_), Ice::UnknownLocalException);
@@ -180,10 +182,11 @@ TEST_F(IceAccessControl, ACallerThatBreaksTheProtocolIsRefusedAndTheOffererServe
   caller->breakVisit(5, withSecret_);
   const std::string first = tmp_.file("first");
   const std::string second = tmp_.file("second");
-  caller->enter(6, "Hold", hold(first), ends, withSecret_);
+  caller->enter(6, "Hold", hold(first), ends, Ice::nullopt, withSecret_);
   ASSERT_TRUE(test::eventually([&] { return std::filesystem::exists(first + ".entered"); }, 20s))
       << slurp(log_);
-  EXPECT_THROW(caller->enter(6, "Hold", hold(second), ends, withSecret_), Ice::UnknownException);
+  EXPECT_THROW(caller->enter(6, "Hold", hold(second), ends, Ice::nullopt, withSecret_),
+               Ice::UnknownException);
   // The caller goes away: its visit is broken.
   caller->ice_getConnection()->close(Ice::ConnectionClose::Forcefully);
   EXPECT_TRUE(test::eventually([&] { return std::filesystem::exists(first + ".broken"); }, 20s))

@@ -11,6 +11,12 @@ add_test(NAME monitor.http
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/monitor-http.py
                  $<TARGET_FILE:scc> ${monitor_group} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(monitor.http PROPERTIES LABELS monitor TIMEOUT 90)
+# A remote state followed into its offerer (another process).
+add_test(NAME monitor.remote
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/monitor-remote.py $<TARGET_FILE:scc>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/MonitorTests/source/MonitorTests/statecharts/MonitorCallerGroup/MonitorCallerGroup.scgxml)
+set_tests_properties(monitor.remote PROPERTIES LABELS monitor TIMEOUT 90)
 add_test(NAME monitor.browser
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run-browser-test.sh
                  $<TARGET_FILE:scc> ${monitor_group} ${CMAKE_CURRENT_BINARY_DIR}/browser)

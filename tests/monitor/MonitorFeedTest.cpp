@@ -1,6 +1,6 @@
 // The monitor's feed (scc/monitor/MonitorFeed.h): what is active is always exact, records are
-// sampled at the rate asked, the selected state's values always come, and a page that asks
-// again gets only what is new.
+// sampled at the rate asked, the selected state's values always come, a page that asks again
+// gets only what is new, and remote visits' states show while their remote state is active.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -20,6 +20,23 @@ TEST(MonitorFeed, WhatIsActiveIsExactWhateverTheRate) {
   feed.entered("Top");
   feed.entered("Top/Done");
   EXPECT_EQ(feed.since(0).active, (std::vector<std::string>{"Top", "Top/Done"}));
+}
+
+// A remote visit's states show under the remote state while it is active, and go with it; a
+// report that comes after the state was left (it crossed the end on the wire) is dropped.
+TEST(MonitorFeed, ARemoteVisitsStatesShowWhileItsStateIsActive) {
+  MonitorFeed feed;
+  feed.entered("Top");
+  feed.entered("Top/Away");
+  feed.remoteActive("Top/Away", {"Top/Away", "Top/Away/First"});
+  EXPECT_EQ(feed.since(0).active, (std::vector<std::string>{"Top", "Top/Away", "Top/Away/First"}));
+  feed.remoteActive("Top/Away", {"Top/Away", "Top/Away/Second", "Top/Away/Second/Deep"});
+  EXPECT_EQ(feed.since(0).active, (std::vector<std::string>{"Top", "Top/Away", "Top/Away/Second",
+                                                            "Top/Away/Second/Deep"}));
+  feed.left("Top/Away");
+  EXPECT_EQ(feed.since(0).active, (std::vector<std::string>{"Top"}));
+  feed.remoteActive("Top/Away", {"Top/Away", "Top/Away/Third"});
+  EXPECT_EQ(feed.since(0).active, (std::vector<std::string>{"Top"}));
 }
 
 TEST(MonitorFeed, RecordsAreSampledAtTheRateAsked) {
