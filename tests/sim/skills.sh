@@ -40,9 +40,15 @@ expect "MovePlatform times out" 3 'MovePlatform: [0-9.]+ mm and [0-9.]+ rad from
   "$pg" MovePlatform -i x=5000 -i timeoutMs=50
 expect "StopRobot" 0 '^end state: Success' -- "$mc" StopRobot
 # Timeouts run on simulated time: after a 300 ms timeout the joint has moved 0.3 s worth (about
-# 0.5 rad), even at --sim-speed max (on wall time it would have reached its limit, 1.5 rad).
+# 0.5 rad), at five times real time (on wall time it would have reached its limit, 1.5 rad). Not
+# at --sim-speed max: there the simulation does not wait for the state's run() thread, and on a
+# loaded machine a thread descheduled for 10 ms let 300 ms more of robot time pass before it
+# read the joint (a flaky check, seen under full-suite load).
+sim_max=("${sim[@]}")
+sim=(--scene "$src/examples/robots/youbot-table.scene.json" --sim-speed 5 --plugin-path "$plugins")
 expect "A timeout is simulated time" 3 'after 300 ms: arm_joint_2 at 0\.[0-9]+ \(target 3\)' -- \
   "$mc" MoveJoints -i 'jointTargets={"arm_joint_2": 3.0}' -i timeoutMs=300
+sim=("${sim_max[@]}")
 expect "ShapeHand takes a named shape" 0 '^sim: joint gripper_finger_joint_l = 1[45]\.[0-9]' -- \
   "$hg" ShapeHand -i 'shape="Half"'
 expect "ShapeHand with an unknown shape" 3 "hand 'Gripper' has no shape 'Fist' \(it has Open, Closed, Half\)" -- \
