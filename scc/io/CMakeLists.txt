@@ -14,6 +14,7 @@ add_custom_command(
 scc_library(scc_io
   SOURCES internal/Xml.cpp internal/Schemas.cpp internal/XmlOut.cpp
           Canonical.cpp ReadCommon.cpp ReadState.cpp ReadGroup.cpp ReadTests.cpp WriteState.cpp
+          XmlTextWriter.cpp
           ${embedded}
   PUBLIC_DEPS scc_model
   PRIVATE_DEPS LibXml2::LibXml2)

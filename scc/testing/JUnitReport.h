@@ -28,8 +28,4 @@ std::string junitXml(const JUnitReport& report, std::string& error);
 // never reads half a report; a folder at `path` is never replaced.
 bool writeReportFile(const std::string& path, const std::string& text, std::string& error);
 
-// Text fit for XML 1.0: invalid UTF-8 and the control characters XML forbids (a run's output
-// may hold anything) become U+FFFD.
-std::string xmlSafeText(std::string_view text);
-
 }  // namespace scc::testing

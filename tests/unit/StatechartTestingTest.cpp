@@ -8,6 +8,7 @@
 
 #include "TestSupport.h"
 #include "scc/io/XmlReader.h"
+#include "scc/io/XmlTextWriter.h"
 #include "scc/testing/JUnitReport.h"
 #include "scc/testing/RunRecord.h"
 #include "scc/testing/ValueMatch.h"
@@ -162,7 +163,7 @@ TEST_F(RunRecordTest, ResultWithASimulation) {
 }
 
 TEST(JUnitText, WhatXmlCannotHoldBecomesAReplacementCharacter) {
-  using testing::xmlSafeText;
+  using io::xmlSafeText;
   EXPECT_EQ(xmlSafeText("plain\ttext\n"), "plain\ttext\n");
   EXPECT_EQ(xmlSafeText("caf\xC3\xA9 \xE2\x9C\x93"), "caf\xC3\xA9 \xE2\x9C\x93");  // UTF-8 stays
   EXPECT_EQ(xmlSafeText(std::string("a\0b", 3)),
