@@ -375,6 +375,9 @@ int runRun(const RunOptions& options) {
     std::cerr << "scc run: cannot share the simulated time with the offerers: " << error << '\n';
     return kExitInternal;
   }
+  // The page shows the simulated robot's installed conditions; this goes before the handler.
+  std::unique_ptr<launch::MonitorRun::ShownConditions> shownConditions;
+  if (monitor && sim) shownConditions = monitor->showConditions(sim->conditionHandler());
 
   // DynamicRemoteStates compile their targets on demand from the same workspace and plugins.
   launch::WorkspaceLibrary library(session.workspace, top.build);

@@ -8,6 +8,8 @@
 #include <thread>
 
 #include "scc/monitor/ChartJson.h"
+#include "scc/monitor/ConditionsJson.h"
+#include "scc/runtime/observers/LocalConditionHandler.h"
 
 namespace scc::launch {
 
@@ -62,6 +64,7 @@ std::unique_ptr<MonitorRun> MonitorRun::start(const resolve::Workspace& ws,
   options.chart = monitor::chartJson(ws, group, state, "live");
   options.feed = &self->feed_;
   options.control = self->control_.get();
+  options.conditions = [me = self.get()] { return me->conditionsJson(); };
   self->server_ = monitor::MonitorServer::start(std::move(options), error);
   if (!self->server_) return nullptr;
   return self;
@@ -74,6 +77,24 @@ bool MonitorRun::waitForPage(std::chrono::milliseconds patience) const {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return true;
+}
+
+std::optional<std::string> MonitorRun::conditionsJson() const {
+  std::lock_guard lock(conditionsMutex_);
+  if (conditions_ == nullptr) return std::nullopt;
+  return monitor::conditionsJson(conditions_->view());
+}
+
+std::unique_ptr<MonitorRun::ShownConditions> MonitorRun::showConditions(
+    const runtime::LocalConditionHandler& handler) {
+  std::lock_guard lock(conditionsMutex_);
+  conditions_ = &handler;
+  return std::unique_ptr<ShownConditions>(new ShownConditions(*this));
+}
+
+MonitorRun::ShownConditions::~ShownConditions() {
+  std::lock_guard lock(monitor_.conditionsMutex_);
+  monitor_.conditions_ = nullptr;
 }
 
 void MonitorRun::finish(const runtime::RunResult& result) {

@@ -1,9 +1,10 @@
 #pragma once
 // scc run --monitor [HOST:]PORT: the live view of the run (scc/monitor) set up beside it: the
-// feed that taps the trace, the chart drawn from the workspace, and the server, on 127.0.0.1
-// unless the address says otherwise.
+// feed that taps the trace, the chart drawn from the workspace, the conditions of a simulated
+// robot's condition handler, and the server, on 127.0.0.1 unless the address says otherwise.
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -12,6 +13,10 @@
 #include "scc/monitor/MonitorServer.h"
 #include "scc/resolve/Workspace.h"
 #include "scc/runtime/Statechart.h"
+
+namespace scc::runtime {
+class LocalConditionHandler;
+}
 
 namespace scc::launch {
 
@@ -43,9 +48,28 @@ class MonitorRun {
   // The run is over: pages see how it ended, then the server stops.
   void finish(const runtime::RunResult& result);
 
+  // While the returned object lives, the page shows the conditions `handler` holds (a simulated
+  // robot's, SimRun::conditionHandler()). Let it go before the handler does.
+  class ShownConditions {
+   public:
+    ~ShownConditions();
+    ShownConditions(const ShownConditions&) = delete;
+    ShownConditions& operator=(const ShownConditions&) = delete;
+
+   private:
+    friend class MonitorRun;
+    explicit ShownConditions(MonitorRun& monitor) : monitor_(monitor) {}
+    MonitorRun& monitor_;
+  };
+  [[nodiscard]] std::unique_ptr<ShownConditions> showConditions(
+      const runtime::LocalConditionHandler& handler);
+
  private:
   class BreakControl;
+  [[nodiscard]] std::optional<std::string> conditionsJson() const;
   monitor::MonitorFeed feed_;
+  mutable std::mutex conditionsMutex_;  // held while a stream reads the handler
+  const runtime::LocalConditionHandler* conditions_ = nullptr;
   std::unique_ptr<monitor::RunControl> control_;
   std::unique_ptr<monitor::MonitorServer> server_;
 };

@@ -70,6 +70,9 @@ class OdeSimRun : public SimRun {
   }
   void record(std::unique_ptr<SimRecord> record) { record_ = std::move(record); }
   [[nodiscard]] runtime::ConditionService& conditions() override { return session_->conditions(); }
+  [[nodiscard]] const runtime::LocalConditionHandler& conditionHandler() const override {
+    return session_->conditions();
+  }
   bool shareClock(std::string& error) override {
     auto writer = runtime::SharedClockWriter::create(error);
     if (!writer) return false;

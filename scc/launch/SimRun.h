@@ -14,6 +14,10 @@
 #include "scc/launch/RunOptions.h"
 #include "scc/runtime/Statechart.h"
 
+namespace scc::runtime {
+class LocalConditionHandler;
+}
+
 namespace scc::launch {
 
 // The robot and the objects at the end of a run, for the result file (scc-run(1), RESULT):
@@ -37,6 +41,8 @@ class SimRun {
   virtual void attach(runtime::Statechart& chart) = 0;
   // The simulated observers' condition handler (served to offerers by --sim-offerers).
   [[nodiscard]] virtual runtime::ConditionService& conditions() = 0;
+  // The same handler, for what it holds (scc run --monitor shows the installed conditions).
+  [[nodiscard]] virtual const runtime::LocalConditionHandler& conditionHandler() const = 0;
   // For --sim-offerers: publishes the simulated time to the processes started from here on
   // (runtime/SharedClock.h), so that their timeouts run on it too. False with `error` set.
   virtual bool shareClock(std::string& error) = 0;

@@ -19,8 +19,19 @@ bool isAddress(const std::string& name) {
   return inet_pton(AF_INET, name.c_str(), buf) == 1 || inet_pton(AF_INET6, name.c_str(), buf) == 1;
 }
 
-// One server-sent event: the snapshot as JSON, records as raw JSON (they are JSON already).
-std::string eventText(const MonitorFeed::Snapshot& s, const RunControl* control) {
+// The conditions when they changed since this stream sent them last (JSON); empty otherwise.
+std::string changedConditions(const ServerOptions& options, std::optional<std::string>& last) {
+  if (!options.conditions) return {};
+  std::optional<std::string> now = options.conditions();
+  if (!now || now == last) return {};
+  last = now;
+  return *now;
+}
+
+// One server-sent event: the snapshot as JSON, records as raw JSON (they are JSON already), and
+// the conditions (JSON too) when they changed.
+std::string eventText(const MonitorFeed::Snapshot& s, const RunControl* control,
+                      const std::string& conditions) {
   std::string data = "{\"seq\":" + std::to_string(s.seq) +
                      ",\"skipped\":" + std::to_string(s.skipped) +
                      ",\"active\":" + nlohmann::json(s.active).dump() + ",\"records\":[";
@@ -33,6 +44,7 @@ std::string eventText(const MonitorFeed::Snapshot& s, const RunControl* control)
   if (!s.paused.empty()) data += ",\"paused\":" + s.paused;
   if (control != nullptr)
     data += ",\"breakpoints\":" + nlohmann::json(control->breakStates()).dump();
+  if (!conditions.empty()) data += ",\"conditions\":" + conditions;
   data += "}";
   return "data: " + data + "\n\n";
 }
@@ -118,18 +130,21 @@ std::unique_ptr<MonitorServer> MonitorServer::start(ServerOptions options, std::
     me->connected_ = true;
     res.set_header("Cache-Control", "no-store");
     auto cursor = std::make_shared<std::uint64_t>(0);
+    auto sent = std::make_shared<std::optional<std::string>>();  // the conditions, last sent
     res.set_chunked_content_provider(
-        "text/event-stream", [me, cursor](std::size_t, httplib::DataSink& sink) {
+        "text/event-stream", [me, cursor, sent](std::size_t, httplib::DataSink& sink) {
           if (me->stopping_) {
             // The last snapshot (the run's end), then the stream ends.
-            std::string last = eventText(me->options_.feed->since(*cursor), nullptr);
+            std::string last = eventText(me->options_.feed->since(*cursor), nullptr,
+                                         changedConditions(me->options_, *sent));
             sink.write(last.data(), last.size());
             sink.done();
             return true;
           }
           MonitorFeed::Snapshot s = me->options_.feed->since(*cursor);
           *cursor = s.seq;
-          std::string text = eventText(s, me->options_.control);
+          std::string text =
+              eventText(s, me->options_.control, changedConditions(me->options_, *sent));
           if (!sink.write(text.data(), text.size())) return false;  // the page went away
           std::this_thread::sleep_for(kTick);
           return true;

@@ -2,12 +2,14 @@
 // The monitor's web server (cpp-httplib), on its own threads: one page and what it reads.
 //   GET  /        the page (page/monitor.html, built into the binary: nothing from the network)
 //   GET  /chart   the chart to draw (ChartJson.h)
-//   GET  /events  live: server-sent events, a snapshot of the feed every 100 ms
+//   GET  /events  live: server-sent events, a snapshot of the feed every 100 ms (and of the
+//                 installed conditions, when they changed)
 //   POST /select  live: the state whose values the page shows (the body is its path)
 //   POST /resume, /step, /break   live: go on, step, set or take away a breakpoint (body: path)
 //   GET  /trace   replay: the trace file (JSON lines), which the page plays back itself
 // It listens on the address it is given (scc run makes that 127.0.0.1 unless told otherwise).
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +41,9 @@ struct ServerOptions {
   MonitorFeed* feed = nullptr;       // live
   RunControl* control = nullptr;     // live, with breakpoints
   std::optional<std::string> trace;  // replay: the trace's text
+  // Live: the conditions installed now (ConditionsJson.h), nullopt while the run has no
+  // condition handler to show; called from the event streams' threads.
+  std::function<std::optional<std::string>()> conditions;
 };
 
 class MonitorServer {

@@ -1,8 +1,8 @@
 # The live monitor (scc run --monitor), breakpoints (--break) and the replay (scc monitor): the feed's sampling
 # (GoogleTest), the server over HTTP as a page reads it (Python), and the page itself in a
 # headless chromium (playwright-core; skipped without chromium, node and npm).
-add_executable(scc_monitor_tests MonitorFeedTest.cpp)
-target_link_libraries(scc_monitor_tests PRIVATE scc_monitor GTest::gtest_main)
+add_executable(scc_monitor_tests MonitorFeedTest.cpp ConditionsJsonTest.cpp)
+target_link_libraries(scc_monitor_tests PRIVATE scc_monitor nlohmann_json::nlohmann_json GTest::gtest_main)
 scc_warnings(scc_monitor_tests)
 gtest_discover_tests(scc_monitor_tests PROPERTIES LABELS "monitor;unit")
 
@@ -32,3 +32,11 @@ add_test(NAME monitor.break-terminal
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/break-terminal.py $<TARGET_FILE:scc> ${monitor_group}
                  ${monitor_robot})
 set_tests_properties(monitor.break-terminal PROPERTIES LABELS monitor TIMEOUT 90)
+# The conditions panel (monitor.http, monitor.browser) on a simulated robot: the scene that
+# pushes the cube, or none in a build without the simulation (those parts are skipped).
+if(SCC_WITH_SIM)
+  set(monitor_scene ${CMAKE_CURRENT_SOURCE_DIR}/data/cube-push.scene.json)
+else()
+  set(monitor_scene none)
+endif()
+set_tests_properties(monitor.http monitor.browser PROPERTIES ENVIRONMENT "SCC_MONITOR_SCENE=${monitor_scene}")

@@ -110,6 +110,78 @@ TEST(Conditions, UnknownObserverOrDatafieldIsAClearError) {
   EXPECT_EQ(o.handler.active(), 0U);
 }
 
+TEST(Conditions, TheViewShowsEachLiteralsTruthAndARemovedConditionsLastOnes) {
+  TwoObservers o;
+  std::string error;
+  runtime::ConditionOwner owner{"Top/Grasp", [](std::string_view name) -> std::optional<Value> {
+                                  if (name == "limit") return Value(5.0);
+                                  return std::nullopt;
+                                }};
+  std::atomic<int> fired{0};
+  auto id = o.handler.install(
+      spec("ForceTorqueObserver.forces.\"TCP R\" larger($limit) && "
+           "!ObjectMemoryObserver.hand.distance smaller(10)"),
+      owner, [&] { ++fired; }, error);
+  ASSERT_NE(id, 0U) << error;
+  auto view = o.handler.view();
+  ASSERT_EQ(view.installed.size(), 1U);
+  EXPECT_TRUE(view.removed.empty());
+  const auto& c = view.installed[0];
+  EXPECT_EQ(c.id, id);
+  ASSERT_TRUE(c.shape);
+  EXPECT_EQ(c.shape->state, "Top/Grasp");
+  EXPECT_EQ(c.shape->term.literals.size(), 2U);
+  ASSERT_EQ(c.shape->args.size(), 2U);
+  EXPECT_EQ(c.shape->args[0], std::vector<Value>{Value(5.0)}) << "$limit as installed";
+  EXPECT_EQ(c.truths, (std::vector<bool>{false, false}));
+  EXPECT_FALSE(c.value);
+  EXPECT_EQ(c.fired, 0U);
+  EXPECT_LT(c.firedAt, 0);
+  EXPECT_LT(c.removedAt, 0);
+  EXPECT_LE(c.installedAt, view.now);
+
+  o.a->set(o.force, Value(6.0));  // the force literal becomes true, and so the term
+  o.a->publish();
+  view = o.handler.view();
+  ASSERT_EQ(view.installed.size(), 1U);
+  EXPECT_EQ(view.installed[0].truths, (std::vector<bool>{true, false}));
+  EXPECT_TRUE(view.installed[0].value);
+  EXPECT_EQ(view.installed[0].fired, 1U);
+  EXPECT_GE(view.installed[0].firedAt, view.installed[0].installedAt);
+  waitFor(fired, 1);
+
+  o.b->set(o.distance, Value(5.0));  // the negated literal becomes true: the term false
+  o.b->publish();
+  view = o.handler.view();
+  EXPECT_EQ(view.installed[0].truths, (std::vector<bool>{true, true}));
+  EXPECT_FALSE(view.installed[0].value);
+
+  o.handler.remove(id);  // its state is left
+  view = o.handler.view();
+  EXPECT_TRUE(view.installed.empty()) << "gone from what is installed";
+  ASSERT_EQ(view.removed.size(), 1U);
+  EXPECT_EQ(view.removed[0].id, id);
+  EXPECT_EQ(view.removed[0].truths, (std::vector<bool>{true, true})) << "its last truths";
+  EXPECT_EQ(view.removed[0].fired, 1U);
+  EXPECT_GE(view.removed[0].removedAt, view.removed[0].firedAt);
+
+  // A condition that could not be installed is in neither; only the newest removed are kept.
+  EXPECT_EQ(o.handler.install(spec("NoObserver.c.d larger(1)"), owner, [] {}, error), 0U);
+  for (std::size_t k = 0; k < LocalConditionHandler::kKeptRemoved + 4; ++k) {
+    auto more = o.handler.install(
+        spec("ObjectMemoryObserver.hand.distance larger(1)"), owner, [] {}, error);
+    ASSERT_NE(more, 0U) << error;
+    EXPECT_EQ(o.handler.view().installed.size(), 1U);
+    o.handler.remove(more);
+    id = more;
+  }
+  view = o.handler.view();
+  EXPECT_TRUE(view.installed.empty());
+  ASSERT_EQ(view.removed.size(), LocalConditionHandler::kKeptRemoved);
+  EXPECT_EQ(view.removed.back().id, id);
+  EXPECT_EQ(view.removed.back().truths, std::vector<bool>{true}) << "distance 5 > 1";
+}
+
 TEST(Conditions, ExtConditionFiresTheStatesEventAndIsRemovedOnLeaving) {
   test::RuntimeHarness h{{test::runtimeData("RuntimeTests")}};
   LocalConditionHandler handler;
@@ -138,6 +210,12 @@ TEST(Conditions, ExtConditionFiresTheStatesEventAndIsRemovedOnLeaving) {
   EXPECT_EQ(history[0].state, "WatchTop/Watch");
   EXPECT_GE(history[0].firedAt, 0);
   EXPECT_GE(history[0].removedAt, history[0].firedAt);
+  auto view = handler.view();
+  EXPECT_TRUE(view.installed.empty());
+  ASSERT_EQ(view.removed.size(), 1U);
+  EXPECT_EQ(view.removed[0].shape->state, "WatchTop/Watch");
+  EXPECT_EQ(view.removed[0].truths, (std::vector<bool>{true, false})) << "level > 3.5, no alarm";
+  EXPECT_TRUE(view.removed[0].value);
 }
 
 }  // namespace

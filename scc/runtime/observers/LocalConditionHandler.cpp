@@ -57,6 +57,7 @@ std::uint64_t LocalConditionHandler::install(const ConditionSpec& spec, const Co
     history_.push_back({id, owner.statePath, spec.expression, now()});
     installed_.emplace(id, std::move(c));
   }
+  std::vector<std::vector<Value>> args;  // for the view
   for (std::size_t k = 0; k < spec.term.literals.size(); ++k) {
     const model::Literal& lit = spec.term.literals[k];
     ObserverBase* o = observer(lit.field.observer);
@@ -109,6 +110,7 @@ std::uint64_t LocalConditionHandler::install(const ConditionSpec& spec, const Co
         }
       }
     }
+    args.push_back(installed.args);
     installed.changed = [this, id, k](bool truth) { literalChanged(id, k, truth); };
     bool truth = false;
     std::uint64_t handle = o->install(std::move(installed), truth);
@@ -121,11 +123,17 @@ std::uint64_t LocalConditionHandler::install(const ConditionSpec& spec, const Co
     it->second.literals.emplace_back(o, handle);
     it->second.truths[k] = truth;
   }
+  // Built outside the lock: what a view shows from here on.
+  auto shape = std::make_shared<const ConditionShape>(
+      ConditionShape{owner.statePath, spec.expression, spec.term, std::move(args)});
   // A term that is already true when it is installed fires at once.
   std::lock_guard lock(mutex_);
   auto it = installed_.find(id);
-  if (it != installed_.end() && it->second.term.evaluate(it->second.truths)) {
+  if (it == installed_.end()) return id;
+  it->second.shape = std::move(shape);
+  if (it->second.term.evaluate(it->second.truths)) {
     it->second.value = true;
+    ++it->second.fired;
     history_[it->second.record].firedAt = now();
     dispatch(it->second.fire);
   }
@@ -141,6 +149,7 @@ void LocalConditionHandler::literalChanged(std::uint64_t id, std::size_t literal
   c.truths[literal] = truth;
   bool value = c.term.evaluate(c.truths);
   if (value && !c.value) {
+    ++c.fired;
     history_[c.record].firedAt = now();
     dispatch(c.fire);  // fires on becoming true, once per change
   }
@@ -155,6 +164,10 @@ void LocalConditionHandler::remove(std::uint64_t handle) {
     if (it == installed_.end()) return;
     literals = std::move(it->second.literals);
     history_[it->second.record].removedAt = now();
+    if (it->second.shape) {  // a view shows it for a while (its last truths)
+      removed_.push_back(viewOf(handle, it->second));
+      if (removed_.size() > kKeptRemoved) removed_.pop_front();
+    }
     installed_.erase(it);
   }
   for (auto& [observer, h] : literals)
@@ -164,6 +177,33 @@ void LocalConditionHandler::remove(std::uint64_t handle) {
 std::vector<LocalConditionHandler::Record> LocalConditionHandler::history() const {
   std::lock_guard lock(mutex_);
   return history_;
+}
+
+LocalConditionHandler::ConditionView LocalConditionHandler::viewOf(std::uint64_t id,
+                                                                   const Installed& c) const {
+  const Record& r = history_[c.record];
+  ConditionView v;
+  v.id = id;
+  v.shape = c.shape;
+  v.truths = c.truths;
+  v.value = c.value;
+  v.fired = c.fired;
+  v.installedAt = r.installedAt;
+  v.firedAt = r.firedAt;
+  v.removedAt = r.removedAt;
+  return v;
+}
+
+LocalConditionHandler::ConditionsView LocalConditionHandler::view() const {
+  ConditionsView out;
+  std::lock_guard lock(mutex_);
+  out.now = now();
+  out.installed.reserve(installed_.size());
+  for (const auto& [id, c] : installed_) {
+    if (c.shape) out.installed.push_back(viewOf(id, c));
+  }
+  out.removed.assign(removed_.begin(), removed_.end());
+  return out;
 }
 
 std::size_t LocalConditionHandler::active() const {

@@ -50,6 +50,34 @@ class LocalConditionHandler : public ConditionService, public DatafieldSource {
   [[nodiscard]] std::uint64_t messages() const { return messages_.load(); }
   [[nodiscard]] std::size_t active() const;
 
+  // What a condition is while it is installed: fixed at its install.
+  struct ConditionShape {
+    std::string state;  // the path of the state that installed it
+    std::string expression;
+    model::ConditionTerm term;
+    std::vector<std::vector<Value>> args;  // each literal's, as installed ($parameters resolved)
+  };
+  // A condition now, for a live view (scc run --monitor): each literal's truth and the term's.
+  struct ConditionView {
+    std::uint64_t id = 0;
+    std::shared_ptr<const ConditionShape> shape;
+    std::vector<bool> truths;  // each literal's (at the removal, for a removed one)
+    bool value = false;        // the term's
+    std::uint32_t fired = 0;   // how often it fired (on becoming true)
+    double installedAt = 0;    // seconds since the handler started, as in Record
+    double firedAt = -1;       // the last time it fired; -1: never
+    double removedAt = -1;     // -1: still installed
+  };
+  struct ConditionsView {
+    double now = 0;                        // seconds since the handler started
+    std::vector<ConditionView> installed;  // in the order they were installed
+    std::vector<ConditionView> removed;    // the last kKeptRemoved removed, oldest first
+  };
+  static constexpr std::size_t kKeptRemoved = 16;
+  // A copy taken under the handler's lock: a shared shape and the truths, nothing evaluated.
+  // A condition whose literals are still being installed is not in it yet.
+  [[nodiscard]] ConditionsView view() const;
+
  private:
   struct Installed {
     model::ConditionTerm term;
@@ -58,7 +86,10 @@ class LocalConditionHandler : public ConditionService, public DatafieldSource {
     std::function<void()> fire;
     std::vector<std::pair<ObserverBase*, std::uint64_t>> literals;
     std::size_t record = 0;
+    std::uint32_t fired = 0;
+    std::shared_ptr<const ConditionShape> shape;  // set once every literal is installed
   };
+  [[nodiscard]] ConditionView viewOf(std::uint64_t id, const Installed& c) const;
   void literalChanged(std::uint64_t id, std::size_t literal, bool truth);
   void dispatch(std::function<void()> f);
   void dispatcherLoop();
@@ -68,6 +99,7 @@ class LocalConditionHandler : public ConditionService, public DatafieldSource {
   std::map<std::string, std::shared_ptr<ObserverBase>> observers_;
   std::map<std::uint64_t, Installed> installed_;
   std::vector<Record> history_;
+  std::deque<ConditionView> removed_;  // the newest kKeptRemoved
   std::uint64_t nextId_ = 1;
   std::atomic<std::uint64_t> messages_{0};
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();

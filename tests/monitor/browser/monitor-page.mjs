@@ -2,7 +2,9 @@
 // as a person would use it: the active state's box changes as the run goes on, a click shows a
 // state's values, a breakpoint set on the page pauses the run and a click resumes it, the end of
 // the run shows in the header; then the replay of the run's trace
-// steps and seeks. Screenshots (PNG) are kept in OUT_DIR as artifacts.
+// steps and seeks; then, on a simulated robot, the conditions panel draws the installed
+// condition's term with a red literal that turns green. Screenshots (PNG) are kept in OUT_DIR as
+// artifacts.
 //
 // usage: node monitor-page.mjs SCC GROUPFILE OUT_DIR
 import { spawn } from "node:child_process";
@@ -35,13 +37,54 @@ function startWithUrl(args) {
   });
 }
 
+// Conditions, on the YouBot's table: Watch waits for the cube to be pushed sideways (at 3 s of
+// simulated time). Its literal on cube.y is red (false) first, then green (true) as it fires.
+async function conditionsPanel(page, scene) {
+  const conditionsGroup = path.join(data, "MonitorTests/source/MonitorTests/statecharts",
+                                    "ConditionsGroup/ConditionsGroup.scgxml");
+  let url;
+  ({ child: pushed, url } = await startWithUrl(["run", "--scene", scene, "--sim-speed", "1",
+                                                conditionsGroup, "Pushed", "--monitor",
+                                                "127.0.0.1:0", "--monitor-wait"]));
+  const pushedExit = once(pushed, "exit");
+  await page.goto(url);
+  const literal = (where, value) =>
+    page.locator(`${where} .node.${value}[data-op="literal"]`, { hasText: "ObjectMemoryObserver.cube.y smaller" });
+  const red = literal("#conditionList .cond:not(.removed)", "false");
+  await red.waitFor({ timeout: 15000 });
+  const colour = (l) => l.evaluate((e) => getComputedStyle(e).backgroundColor.match(/\d+/g).map(Number));
+  const [r1, g1] = await colour(red);
+  check(r1 > g1 && (await red.textContent()).startsWith("\u2717 ") &&
+        /smaller\(\$sideways = -15(\.0)?\)/.test(await red.textContent()),
+        "Watch's literal on cube.y is red, marked \u2717, with $sideways as installed: " + await red.textContent());
+  const watchHead = await page.locator("#conditionList h3").first().textContent();
+  check(watchHead === "Pushed/Watch", "the condition is listed under the state that installed it: " + watchHead);
+  check(await page.locator('#conditionList .cond:not(.removed) .node.false[data-op="and"]').count() === 1 &&
+        await page.locator('#conditionList .cond:not(.removed) .node.true[data-op="not"]').count() === 1,
+        "the And over it is red, the Not beside it green");
+  await page.screenshot({ path: path.join(out, "monitor-conditions.png") });
+  const green = literal("#conditionList .cond.removed", "true");
+  await green.waitFor({ timeout: 15000 });
+  const [r2, g2] = await colour(green);
+  const head = await page.locator("#conditionList .cond.removed .head").textContent();
+  check(g2 > r2 && (await green.textContent()).startsWith("\u2713 ") && /^true, fired [\d.]+ s after its install/.test(head),
+        "when the cube is pushed the literal turns green (\u2713) and the condition fired: " + head);
+  check(await page.locator("#conditionList .cond:not(.removed)").count() === 0,
+        "with Watch left, no condition is installed");
+  await page.screenshot({ path: path.join(out, "monitor-conditions-fired.png") });
+  await page.locator("header.finished").waitFor({ timeout: 10000 });
+  const [pushedCode] = await pushedExit;
+  check(pushedCode === 0, "scc run of Pushed exits 0");
+}
+
+const data = path.resolve(path.dirname(group), "../../../../..");  // tests/monitor/data
 const activeBox = (page, p) => page.locator(`rect[data-path="${p}"].active`);
 const trace = path.join(out, "monitor-browser-trace.jsonl");
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
   args: ["--no-sandbox", "--headless=new"],
 });
-let run, replay;
+let run, replay, pushed;
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
   ({ child: run } = await startWithUrl(["run", "--single-process", group, "Steps", "--monitor",
@@ -50,6 +93,8 @@ try {
   const runExit = once(run, "exit");
   await activeBox(page, "Steps/First").waitFor({ timeout: 10000 });
   check(true, "the first state's box is outlined as active");
+  check(/need a simulated robot/.test(await page.locator("#conditionList").textContent()),
+        "without a robot the conditions panel says there are none and why");
   await page.locator('rect[data-path="Steps/First"]').click();
   await page.locator("#values td", { hasText: '"one"' }).waitFor({ timeout: 5000 });
   check(true, "a click on First shows its input label = \"one\"");
@@ -94,11 +139,18 @@ try {
   check(midActive.includes("Steps") && !midActive.includes("Steps/First"),
         "seeking to 60% shows a later state: " + midActive.join(", "));
   await page.screenshot({ path: path.join(out, "monitor-replay.png") });
+  check(!(await page.locator("#conditions").isVisible()), "the replay shows no conditions panel");
+  replay.kill("SIGINT");
+
+  // ctest says which scene, or "none" in a build without the simulation.
+  const scene = process.env.SCC_MONITOR_SCENE || path.join(data, "cube-push.scene.json");
+  if (scene === "none") console.log("skip: the conditions panel (built without the simulation)");
+  else await conditionsPanel(page, scene);
 } catch (e) {
   check(false, String(e));
 } finally {
   await browser.close();
-  for (const c of [run, replay]) if (c && c.exitCode === null) c.kill("SIGINT");
+  for (const c of [run, replay, pushed]) if (c && c.exitCode === null) c.kill("SIGINT");
 }
 console.log(`${failures} failed`);
 process.exit(failures ? 1 : 0);

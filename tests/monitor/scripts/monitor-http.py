@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """scc run --monitor and scc monitor over HTTP, as a page would read them: the page, the chart
 (with the editor's layout), server-sent events whose active states follow the run, the end of
-the run, a second page, loopback only, and the replay of the run's trace.
+the run, a second page, loopback only, the replay of the run's trace, and on a simulated robot
+the installed conditions as Boolean trees whose literals turn from false to true.
 
 usage: monitor-http.py SCC GROUPFILE WORKDIR
 """
@@ -96,6 +97,7 @@ try:
     actives = []
     finished = None
     records = []
+    no_handler = True
     with urllib.request.urlopen(base + "events", timeout=15) as stream:
         check(stream.headers.get("Content-Type", "").startswith("text/event-stream"),
               "GET /events is a stream of server-sent events")
@@ -109,6 +111,7 @@ try:
             if leaves and (not actives or actives[-1] != leaves):
                 actives.append(leaves)
             records += snap["records"]
+            no_handler = no_handler and "conditions" not in snap
             if "finished" in snap:
                 finished = snap["finished"]
                 break
@@ -122,6 +125,7 @@ try:
     taken = [(r["from"], r["to"]) for r in records if r.get("kind") == "transition"]
     check(taken == [("First", "Second"), ("Second", "Third"), ("Third", "Done")],
           "the transitions taken come as records: " + json.dumps(taken))
+    check(no_handler, "without a simulated robot the events carry no conditions")
     out, err = run.communicate(timeout=20)
     check(run.returncode == 0 and "end state: Done" in out, "the run ends as without the monitor")
 finally:
@@ -168,6 +172,94 @@ finally:
     if replay.poll() is None:
         replay.kill()
         replay.wait()
+
+
+
+def conditions_run():
+    """Pushed (ConditionsGroup) on the YouBot's table with the cube pushed sideways at 3 s of
+    simulated time: Watch's condition 'cube.y smaller($sideways) && !cube.z smaller(100)' is
+    false, then true and fired, and gone once Watch is left (shown as removed, true, a while)."""
+    conditions_group = os.path.join(os.path.dirname(os.path.dirname(group)), "ConditionsGroup",
+                                    "ConditionsGroup.scgxml")
+    # ctest says which scene, or "none" in a build without the simulation.
+    scene = os.environ.get("SCC_MONITOR_SCENE") or os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "data", "cube-push.scene.json")
+    if scene == "none":
+        print("skip: the conditions on a simulated robot (built without the simulation)")
+        return
+    run = subprocess.Popen([scc, "run", "--scene", scene, "--sim-speed", "1", conditions_group,
+                            "Pushed", "--monitor", "0", "--monitor-wait"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        base, seen = url_of(run, r"monitor at (http://127\.0\.0\.1:\d+/)")
+        check(base is not None, "scc run --scene --monitor prints the page's URL: " + "".join(seen))
+        if base is None:
+            return
+        messages = 0
+        sent = []  # (the leaf states active, the conditions) of each event that has them
+        finished = None
+        with urllib.request.urlopen(base + "events", timeout=20) as stream:
+            start = time.time()
+            leaves = []
+            for raw in stream:
+                line = raw.decode().strip()
+                if not line.startswith("data: "):
+                    continue
+                snap = json.loads(line[6:])
+                messages += 1
+                leaves = [p for p in snap["active"] if p.startswith("Pushed/")]
+                if "conditions" in snap:
+                    sent.append((leaves, snap["conditions"]))
+                if "finished" in snap:
+                    finished = snap["finished"]
+                    break
+                if time.time() - start > 30:
+                    break
+        out, _ = run.communicate(timeout=20)
+        check(run.returncode == 0 and "end state: Done" in out and finished is not None,
+              "Pushed ends in Done (the condition fired Moved): " + " / ".join(out.splitlines()[:2]))
+
+        def watch(c):
+            return [x for x in c["installed"] if x["state"] == "Pushed/Watch"]
+
+        def literals(term):
+            if term["op"] == "literal":
+                return [term]
+            return [x for child in term["children"] for x in literals(child)]
+
+        first = next((c for leaves, c in sent if watch(c)), None)
+        check(first is not None, "while Watch is active its condition is installed: " +
+              json.dumps(sent[:3])[:600])
+        if first is None:
+            return
+        c = watch(first)[0]
+        term = c["term"]
+        check(c["value"] is False and c["fired"] == 0 and term["op"] == "and"
+              and term["value"] is False and [n["op"] for n in term["children"]] == ["literal", "not"],
+              "the term is an And of a literal and a Not, false, not fired: " + json.dumps(c)[:500])
+        y, z = literals(term)
+        check(y["datafield"] == "ObjectMemoryObserver.cube.y" and y["check"] == "smaller"
+              and y["args"] == ["$sideways = -15.0"] and y["value"] is False,
+              "the literal on cube.y (with $sideways as installed) is false at first: " + json.dumps(y))
+        check(z["value"] is False and term["children"][1]["value"] is True,
+              "cube.z smaller(100) is false, its Not true: " + json.dumps(term["children"][1]))
+        after = [(leaves, c) for leaves, c in sent if "Pushed/After" in leaves]
+        check(after and all(not c["installed"] for _, c in after),
+              "once Watch is left (After active), no condition is installed: " + json.dumps(after)[:400])
+        fired = [x for _, c in sent for x in c["removed"] if x["id"] == watch(first)[0]["id"]]
+        check(bool(fired) and fired[0]["value"] is True and fired[0]["fired"] == 1
+              and fired[0]["firedAfter"] > 0.3 and literals(fired[0]["term"])[0]["value"] is True,
+              "the condition left with Watch is shown as it was last: the cube.y literal true, "
+              "fired once, a while after its install: " + json.dumps(fired[:1])[:500])
+        check(all(a[1] != b[1] for a, b in zip(sent, sent[1:])) and len(sent) < messages / 2,
+              f"the conditions are sent only when they changed ({len(sent)} of {messages} events)")
+    finally:
+        if run.poll() is None:
+            run.kill()
+            run.wait()
+
+
+conditions_run()
 
 bad = subprocess.run([scc, "monitor", group, group], capture_output=True, text=True)
 check(bad.returncode == 2 and "not a record of a scc run trace" in bad.stderr,
