@@ -2,7 +2,8 @@
 // as a person would use it: the active state's box changes as the run goes on, a click shows a
 // state's values, a breakpoint set on the page pauses the run and a click resumes it, the end of
 // the run shows in the header; then the replay of the run's trace
-// steps and seeks; then, on a simulated robot, the conditions panel draws the installed
+// steps and seeks; then a remote state's substates are outlined as its offerer runs them; then,
+// on a simulated robot, the conditions panel draws the installed
 // condition's term with a red literal that turns green. Screenshots (PNG) are kept in OUT_DIR as
 // artifacts.
 //
@@ -77,6 +78,27 @@ async function conditionsPanel(page, scene) {
   check(pushedCode === 0, "scc run of Pushed exits 0");
 }
 
+// A remote state followed into its offerer: Visit's Away is MonitorGroup::Steps, run by
+// MonitorGroup's scc-offerer; its substates are drawn inside it and outlined as they run there.
+async function remoteVisit(page) {
+  const callerGroup = path.join(data, "MonitorTests/source/MonitorTests/statecharts",
+                                "MonitorCallerGroup/MonitorCallerGroup.scgxml");
+  let url;
+  ({ child: visiting, url } = await startWithUrl(["run", "-P", data, callerGroup, "Visit",
+                                                  "--monitor", "127.0.0.1:0", "--monitor-wait"]));
+  const visitExit = once(visiting, "exit");
+  await page.goto(url);
+  await activeBox(page, "Visit/Away/First").waitFor({ timeout: 10000 });
+  await activeBox(page, "Visit/Away/Second").waitFor({ timeout: 5000 });
+  check(await activeBox(page, "Visit/Away/First").count() === 0 &&
+        await activeBox(page, "Visit/Away").count() === 1,
+        "inside the remote state Away, Second is outlined as the offerer runs it, First no longer");
+  await page.screenshot({ path: path.join(out, "monitor-remote.png") });
+  await page.locator("header.finished").waitFor({ timeout: 10000 });
+  const [code] = await visitExit;
+  check(code === 0, "scc run of Visit exits 0");
+}
+
 const data = path.resolve(path.dirname(group), "../../../../..");  // tests/monitor/data
 const activeBox = (page, p) => page.locator(`rect[data-path="${p}"].active`);
 const trace = path.join(out, "monitor-browser-trace.jsonl");
@@ -84,7 +106,7 @@ const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
   args: ["--no-sandbox", "--headless=new"],
 });
-let run, replay, pushed;
+let run, replay, pushed, visiting;
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
   ({ child: run } = await startWithUrl(["run", "--single-process", group, "Steps", "--monitor",
@@ -142,6 +164,8 @@ try {
   check(!(await page.locator("#conditions").isVisible()), "the replay shows no conditions panel");
   replay.kill("SIGINT");
 
+  await remoteVisit(page);
+
   // ctest says which scene, or "none" in a build without the simulation.
   const scene = process.env.SCC_MONITOR_SCENE || path.join(data, "cube-push.scene.json");
   if (scene === "none") console.log("skip: the conditions panel (built without the simulation)");
@@ -150,7 +174,7 @@ try {
   check(false, String(e));
 } finally {
   await browser.close();
-  for (const c of [run, replay, pushed]) if (c && c.exitCode === null) c.kill("SIGINT");
+  for (const c of [run, replay, pushed, visiting]) if (c && c.exitCode === null) c.kill("SIGINT");
 }
 console.log(`${failures} failed`);
 process.exit(failures ? 1 : 0);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # ctest monitor.browser: the page in headless chromium through playwright-core (npm). Skipped
-# (77) where chromium or node is missing; playwright-core is installed into the build folder
-# once (npm, version pinned in package.json).
+# (77) where chromium or node is missing, except under CI (CI=true), which must run it;
+# playwright-core is installed into the build folder once (npm, version pinned in package.json).
 # usage: run-browser-test.sh SCC GROUPFILE BUILD_DIR
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -9,6 +9,7 @@ scc=$1 group=$2 build=$3
 chromium=${CHROMIUM:-$(command -v chromium || true)}
 if [[ -z "$chromium" ]] || ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   echo "run-browser-test.sh: chromium, node or npm is not installed (scripts/install-deps.sh); skipped"
+  [[ "${CI:-}" == true ]] && { echo "run-browser-test.sh: CI=true: the browser test must run"; exit 1; }
   exit 77
 fi
 mkdir -p "$build"
@@ -17,6 +18,7 @@ if [[ ! -d "$build/node_modules/playwright-core" ]]; then
   if ! (cd "$build" && npm install --no-audit --no-fund --loglevel=error >npm.log 2>&1); then
     cat "$build/npm.log"
     echo "run-browser-test.sh: npm could not install playwright-core; skipped"
+    [[ "${CI:-}" == true ]] && { echo "run-browser-test.sh: CI=true: the browser test must run"; exit 1; }
     exit 77
   fi
 fi
