@@ -15,16 +15,9 @@ import subprocess
 import sys
 import time
 
+from monitorcheck import check, finish
+
 scc, group, robot = sys.argv[1:4]
-failures = []
-
-
-def check(ok, what):
-    print(("ok:   " if ok else "FAIL: ") + what)
-    if not ok:
-        failures.append(what)
-
-
 class Terminal:
     def __init__(self, args):
         self.master, slave = pty.openpty()
@@ -123,5 +116,4 @@ else:
         check(1.9 < sim_time < 2.5 and wall > 3.5,
               f"simulated time at the end {sim_time:.3f} s (the 2 s timeout), wall {wall:.1f} s with the pause")
 
-print(f"{len(failures)} failed")
-sys.exit(1 if failures else 0)
+finish()

@@ -8,7 +8,6 @@ usage: monitor-http.py SCC GROUPFILE WORKDIR
 """
 import json
 import os
-import re
 import signal
 import socket
 import subprocess
@@ -17,31 +16,9 @@ import time
 import urllib.error
 import urllib.request
 
+from monitorcheck import check, finish, snapshots, url_of
+
 scc, group, work = sys.argv[1:4]
-failures = []
-
-
-def check(ok, what):
-    print(("ok:   " if ok else "FAIL: ") + what)
-    if not ok:
-        failures.append(what)
-
-
-def url_of(proc, pattern):
-    """The URL the process prints on stderr, read line by line (at most 20 s)."""
-    deadline = time.time() + 20
-    lines = []
-    while time.time() < deadline:
-        line = proc.stderr.readline()
-        if not line:
-            break
-        lines.append(line)
-        m = re.search(pattern, line)
-        if m:
-            return m.group(1), lines
-    return None, lines
-
-
 def get(url, timeout=5):
     with urllib.request.urlopen(url, timeout=timeout) as r:
         return r.status, r.headers.get("Content-Type", ""), r.read().decode()
@@ -52,7 +29,7 @@ run = subprocess.Popen([scc, "run", "--single-process", group, "Steps", "--monit
                         "--monitor-wait", "--trace", trace],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 try:
-    base, seen = url_of(run, r"monitor at (http://127\.0\.0\.1:\d+/)")
+    base, seen = url_of(run)
     check(base is not None, "scc run --monitor 0 prints the page's URL on 127.0.0.1: " + "".join(seen))
     if base is None:
         sys.exit(1)
@@ -137,7 +114,7 @@ finally:
 run = subprocess.Popen([scc, "run", "--single-process", group, "Steps", "--monitor", "0"],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 try:
-    base, seen = url_of(run, r"monitor at (http://127\.0\.0\.1:\d+/)")
+    base, seen = url_of(run)
     streams = [urllib.request.urlopen(base + "events", timeout=10) for _ in range(10)]
     for st in streams:
         st.readline()  # each has its first event
@@ -191,30 +168,19 @@ def conditions_run():
                             "Pushed", "--monitor", "0", "--monitor-wait"],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        base, seen = url_of(run, r"monitor at (http://127\.0\.0\.1:\d+/)")
+        base, seen = url_of(run)
         check(base is not None, "scc run --scene --monitor prints the page's URL: " + "".join(seen))
         if base is None:
             return
         messages = 0
         sent = []  # (the leaf states active, the conditions) of each event that has them
         finished = None
-        with urllib.request.urlopen(base + "events", timeout=20) as stream:
-            start = time.time()
-            leaves = []
-            for raw in stream:
-                line = raw.decode().strip()
-                if not line.startswith("data: "):
-                    continue
-                snap = json.loads(line[6:])
-                messages += 1
-                leaves = [p for p in snap["active"] if p.startswith("Pushed/")]
-                if "conditions" in snap:
-                    sent.append((leaves, snap["conditions"]))
-                if "finished" in snap:
-                    finished = snap["finished"]
-                    break
-                if time.time() - start > 30:
-                    break
+        for snap in snapshots(base, 30):
+            messages += 1
+            leaves = [p for p in snap["active"] if p.startswith("Pushed/")]
+            if "conditions" in snap:
+                sent.append((leaves, snap["conditions"]))
+            finished = snap.get("finished")
         out, _ = run.communicate(timeout=20)
         check(run.returncode == 0 and "end state: Done" in out and finished is not None,
               "Pushed ends in Done (the condition fired Moved): " + " / ".join(out.splitlines()[:2]))
@@ -272,5 +238,4 @@ bad = subprocess.run([scc, "run", "--single-process", group, "Steps", "--monitor
                      capture_output=True, text=True)
 check(bad.returncode == 2 and "--monitor" in bad.stderr, "--monitor-wait needs --monitor: " + bad.stderr.strip())
 
-print(f"{len(failures)} failed")
-sys.exit(1 if failures else 0)
+finish()

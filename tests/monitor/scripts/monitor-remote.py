@@ -8,22 +8,13 @@ usage: monitor-remote.py SCC PACKAGEDIR CALLERGROUPFILE
 """
 import json
 import os
-import re
 import subprocess
 import sys
-import time
 import urllib.request
 
+from monitorcheck import check, finish, snapshots, url_of
+
 scc, packages, group = sys.argv[1:4]
-failures = []
-
-
-def check(ok, what):
-    print(("ok:   " if ok else "FAIL: ") + what)
-    if not ok:
-        failures.append(what)
-
-
 def offerers_of(pid):
     """The scc-offerer processes among `pid`'s children."""
     found = []
@@ -45,14 +36,7 @@ def offerers_of(pid):
 run = subprocess.Popen([scc, "run", "-P", packages, group, "Visit", "--monitor", "0", "--monitor-wait"],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 try:
-    base = None
-    deadline = time.time() + 20
-    while base is None and time.time() < deadline:
-        line = run.stderr.readline()
-        if not line:
-            break
-        m = re.search(r"monitor at (http://127\.0\.0\.1:\d+/)", line)
-        base = m.group(1) if m else None
+    base, _ = url_of(run)
     check(base is not None, "scc run --monitor 0 prints the page's URL")
     if base is None:
         sys.exit(1)
@@ -65,22 +49,12 @@ try:
     leaves = []
     finished = None
     offerers = []
-    with urllib.request.urlopen(base + "events", timeout=20) as stream:
-        start = time.time()
-        for raw in stream:
-            line = raw.decode().strip()
-            if not line.startswith("data: "):
-                continue
-            snap = json.loads(line[6:])
-            inside = [p for p in snap["active"] if p.startswith("Visit/Away/")]
-            if inside and (not leaves or leaves[-1] != inside):
-                leaves.append(inside)
-                offerers = offerers or offerers_of(run.pid)
-            if "finished" in snap:
-                finished = snap["finished"]
-                break
-            if time.time() - start > 20:
-                break
+    for snap in snapshots(base, 20):
+        inside = [p for p in snap["active"] if p.startswith("Visit/Away/")]
+        if inside and (not leaves or leaves[-1] != inside):
+            leaves.append(inside)
+            offerers = offerers or offerers_of(run.pid)
+        finished = snap.get("finished")
     check(offerers != [], f"Away runs in an offerer, another process (scc-offerer pids {offerers})")
     check(leaves[:3] == [["Visit/Away/First"], ["Visit/Away/Second"], ["Visit/Away/Third"]],
           "the remote visit's active state follows its run in the offerer: " + json.dumps(leaves))
@@ -93,5 +67,4 @@ finally:
         run.kill()
         run.wait()
 
-print(f"{len(failures)} failed")
-sys.exit(1 if failures else 0)
+finish()
