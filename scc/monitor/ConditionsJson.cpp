@@ -12,9 +12,14 @@ namespace {
 using Term = model::ConditionTerm;
 using View = runtime::LocalConditionHandler::ConditionView;
 
+// The shortest text that reads back as `v`; a float widened to double (a joint's target less
+// its tolerance, in user code) as the float's: -0.59, not -0.5899999737739563.
 std::string numberText(double v) {
   char text[32];
-  auto [end, ec] = std::to_chars(text, text + sizeof text, v);
+  auto f = static_cast<float>(v);
+  auto [end, ec] = std::isfinite(v) && static_cast<double>(f) == v
+                       ? std::to_chars(text, text + sizeof text, f)
+                       : std::to_chars(text, text + sizeof text, v);
   return ec == std::errc() ? std::string(text, end) : std::to_string(v);
 }
 

@@ -40,6 +40,20 @@ struct Handler {
   LocalConditionHandler handler;
 };
 
+// User code computes bounds in float (a target less its tolerance) and Term::literal writes them
+// with 17 digits: the page shows the float's shortest text, a double's own stays as it is.
+TEST(ConditionsJson, AFloatBoundReadsAsTheFloat) {
+  Handler h;
+  std::string error;
+  auto id = h.handler.install(
+      spec("KinematicUnitObserver.jointangles.\"Elbow L\" "
+           "inrange(-0.5899999737739563, 0.1)"),
+      h.owner, [] {}, error);
+  ASSERT_NE(id, 0U) << error;
+  auto term = h.json()["installed"][0]["term"];
+  EXPECT_EQ(term["args"], nlohmann::json::parse(R"(["-0.59", "0.1"])")) << term.dump();
+}
+
 TEST(ConditionsJson, NoConditionsIsTwoEmptyLists) {
   Handler h;
   EXPECT_EQ(h.json(), nlohmann::json::parse(R"({"installed": [], "removed": []})"));

@@ -42,9 +42,9 @@
 	</LocalParameters>
 	<Substates>
 		<RemoteState name="Ready" refuuid="5C0B0001-0000-4000-8000-0000000000A1" proxyName="MotionControlGroupRemoteStateOfferer" left="100" top="200" boundingSquareSize="120"/>
-		<RemoteState name="Drive" refuuid="5C0B0006-0000-4000-8000-0000000000A6" proxyName="PlatformGroupRemoteStateOfferer" left="100" top="200" boundingSquareSize="120"/>
-		<LocalState name="Pick" refuuid="5C0B0101-0000-4000-8000-000000000101" left="400" top="200" boundingSquareSize="120"/>
-		<LocalState name="Put" refuuid="5C0B0102-0000-4000-8000-000000000102" left="700" top="200" boundingSquareSize="120"/>
+		<RemoteState name="Drive" refuuid="5C0B0006-0000-4000-8000-0000000000A6" proxyName="PlatformGroupRemoteStateOfferer" left="400" top="200" boundingSquareSize="120"/>
+		<LocalState name="Pick" refuuid="5C0B0101-0000-4000-8000-000000000101" left="700" top="200" boundingSquareSize="120"/>
+		<LocalState name="Put" refuuid="5C0B0102-0000-4000-8000-000000000102" left="1000" top="200" boundingSquareSize="120"/>
 		<EndState name="Success" event="Success" left="1300" top="200" boundingSquareSize="100"/>
 		<EndState name="Failure" event="Failure" left="1300" top="400" boundingSquareSize="100"/>
 	</Substates>
