@@ -120,7 +120,8 @@ target_compile_options(scc_fuzz_runtime PRIVATE -fsanitize=fuzzer-no-link ${fuzz
 scc_warnings(scc_fuzz_runtime)
 scc_fuzz_target(fuzz_offerer)
 target_sources(fuzz_offerer PRIVATE ${fuzz_slice_cpp} ${PROJECT_SOURCE_DIR}/scc/wire/IceValues.cpp
-                                    ${PROJECT_SOURCE_DIR}/scc/wire/OffererServant.cpp)
+                                    ${PROJECT_SOURCE_DIR}/scc/wire/OffererServant.cpp
+                                    ${PROJECT_SOURCE_DIR}/scc/wire/VisitProgress.cpp)
 target_include_directories(fuzz_offerer SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(fuzz_offerer PRIVATE ICE_CPP11_MAPPING)
 # Both object libraries: an object library's objects are linked only where it is named.
