@@ -156,10 +156,24 @@ try {
   for (let k = 0; k < 3; k++) await page.locator("#step").click();
   check(await activeBox(page, "Steps/First").count() === 1, "three steps in, First is active");
   const max = Number(await page.locator("#position").getAttribute("max"));
+  // At 60% of the records, or a few records on (a record between a state's exit and the next
+  // one's entry has no leaf active), Second or Third is active, and nothing else below Steps.
+  const activeNow = () => page.locator("rect.active").evaluateAll((rs) => rs.map((r) => r.dataset.path));
+  let midActive = [];
+  for (let at = Math.floor(max * 0.6); at < Math.floor(max * 0.6) + 6; at++) {
+    await page.locator("#position").fill(String(at));
+    midActive = await activeNow();
+    if (midActive.some((p) => p.startsWith("Steps/"))) break;
+  }
+  const later = midActive.filter((p) => p === "Steps/Second" || p === "Steps/Third");
+  check(midActive.includes("Steps") && !midActive.includes("Steps/First") && later.length === 1 &&
+        midActive.filter((p) => p.startsWith("Steps/")).length === 1,
+        "seeking to 60% shows one later state active, Second or Third: " + midActive.join(", "));
+  await page.locator("#position").fill("3");
+  const back = await activeNow();
+  check(back.includes("Steps/First") && !back.includes(later[0]),
+        "seeking back to where three steps led shows First again, not " + later[0] + ": " + back.join(", "));
   await page.locator("#position").fill(String(Math.floor(max * 0.6)));
-  const midActive = await page.locator("rect.active").evaluateAll((rs) => rs.map((r) => r.dataset.path));
-  check(midActive.includes("Steps") && !midActive.includes("Steps/First"),
-        "seeking to 60% shows a later state: " + midActive.join(", "));
   await page.screenshot({ path: path.join(out, "monitor-replay.png") });
   check(!(await page.locator("#conditions").isVisible()), "the replay shows no conditions panel");
   replay.kill("SIGINT");
