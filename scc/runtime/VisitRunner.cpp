@@ -62,6 +62,10 @@ VisitRunner::VisitRunner(StateLibrary& library, const ComponentDirectory* compon
 VisitRunner::~VisitRunner() {
   breakAll();
   {
+    std::unique_lock lock(reportingMutex_);
+    reportingDone_.wait(lock, [this] { return reporting_ == 0; });
+  }
+  {
     std::lock_guard lock(graveMutex_);
     stopping_ = true;
   }
@@ -123,6 +127,20 @@ void VisitRunner::start(const std::shared_ptr<Visit>& visit, const Parameters& i
 }
 
 void VisitRunner::finished(std::uint64_t handle, const RunResult& r) {
+  {
+    std::lock_guard lock(reportingMutex_);
+    ++reporting_;
+  }
+  // Last: told under the lock, so that the destructor goes on only once this thread is done
+  // with the runner.
+  struct Reported {
+    VisitRunner& runner;
+    ~Reported() {
+      std::lock_guard lock(runner.reportingMutex_);
+      --runner.reporting_;
+      runner.reportingDone_.notify_all();
+    }
+  } reported{*this};
   std::shared_ptr<Visit> visit;
   {
     std::lock_guard lock(mutex_);

@@ -85,6 +85,12 @@ class VisitRunner : public RemoteStates {
   std::uint64_t next_ = 0;
   std::map<std::uint64_t, std::shared_ptr<Visit>> visits_;
 
+  // Threads inside finished(): an owner that is told the end by `done` may destroy the runner
+  // at once, while that thread still has the visit to retire; the destructor waits for them.
+  std::mutex reportingMutex_;
+  std::condition_variable reportingDone_;
+  int reporting_ = 0;
+
   // A chart that ended is destroyed on this thread, not on the one that ended it: that thread
   // is still inside the chart's code when the end is reported (so it waits for the start to
   // return and a grace period).
