@@ -68,6 +68,8 @@ struct GeneratedAccessor {
 
 namespace scc::runtime::generated {
 
+namespace call {
+
 template <typename T>
 T input(const UserState& state, std::uint32_t slot) {
   return GeneratedAccessor::read<T>(state, GeneratedAccessor::Table::Input, slot);
@@ -89,6 +91,8 @@ void setOutput(UserState& state, std::uint32_t slot, const T& value) {
   GeneratedAccessor::write(state, GeneratedAccessor::Table::Output, slot, value);
 }
 
+}  // namespace call
+
 bool isInputSet(const UserState& state, std::uint32_t slot) {
   return GeneratedAccessor::isSet(state, GeneratedAccessor::Table::Input, slot);
 }
@@ -108,12 +112,12 @@ UserState::EventBuilder createEvent(const UserState& state, std::uint32_t event)
 }
 
 // Every single type, and List(T) and Map(T) of each (scc/gen/CppNames.cpp names the same set).
-#define SCC_ACCESS_FOR(T)                                         \
-  template T input<T>(const UserState&, std::uint32_t);           \
-  template T local<T>(const UserState&, std::uint32_t);           \
-  template T output<T>(const UserState&, std::uint32_t);          \
-  template void setLocal<T>(UserState&, std::uint32_t, const T&); \
-  template void setOutput<T>(UserState&, std::uint32_t, const T&);
+#define SCC_ACCESS_FOR(T)                                               \
+  template T call::input<T>(const UserState&, std::uint32_t);           \
+  template T call::local<T>(const UserState&, std::uint32_t);           \
+  template T call::output<T>(const UserState&, std::uint32_t);          \
+  template void call::setLocal<T>(UserState&, std::uint32_t, const T&); \
+  template void call::setOutput<T>(UserState&, std::uint32_t, const T&);
 #define SCC_ACCESS_ALL(T)        \
   SCC_ACCESS_FOR(T)              \
   SCC_ACCESS_FOR(std::vector<T>) \

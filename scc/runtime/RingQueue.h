@@ -15,8 +15,11 @@ class RingQueue {
   [[nodiscard]] bool empty() const { return size_ == 0; }
   [[nodiscard]] std::size_t size() const { return size_; }
 
-  void push(T&& item) {
-    if (size_ == items_.size()) grow();
+  // Inline: the queue of a level is pushed once per event (the counter loop's every loop);
+  // growing is the rare, out-of-line part.
+  [[gnu::always_inline]] void push(T&& item) {
+    if (size_ == items_.size()) [[unlikely]]
+      grow();
     items_[(head_ + size_) & mask()] = std::move(item);
     ++size_;
   }
@@ -29,7 +32,7 @@ class RingQueue {
     ++size_;
   }
 
-  T pop() {
+  [[gnu::always_inline]] T pop() {
     T item = std::move(items_[head_]);
     head_ = (head_ + 1) & mask();
     --size_;
@@ -39,7 +42,7 @@ class RingQueue {
  private:
   [[nodiscard]] std::size_t mask() const { return items_.size() - 1; }
 
-  void grow() {
+  [[gnu::noinline]] void grow() {
     std::vector<T> bigger(items_.size() * 2);
     for (std::size_t i = 0; i < size_; ++i)
       bigger[i] = std::move(items_[(head_ + i) & mask()]);

@@ -504,6 +504,19 @@ bool Statechart::postToActiveSubstate(std::string_view name, EventParameters par
 // --- entering and leaving
 // -------------------------------------------------------------------------
 
+// The common case, every input mapped with its own (non-container) type: one tight loop, inline
+// in enter(); anything else takes checkInputs(), which also applies the defaults.
+inline __attribute__((always_inline)) bool inputsAsMapped(const Instance& i) {
+  // Raw pointers and a hoisted count: the compiler need not reload the tables per iteration.
+  const ParamSpec* params = i.spec.inputs.params.data();
+  const Value* values = i.inputs.values.data();
+  const std::size_t n = i.spec.inputs.size();
+  std::size_t k = 0;
+  while (k < n && values[k].kind() == params[k].type.kind && !params[k].type.isContainer())
+    ++k;
+  return k == n;
+}
+
 void Statechart::enter(Instance& i, std::string& error, bool inputsProven) {
   if (entryHook_ != nullptr) entryHook_->beforeEnter(i);
   // Only the thread that holds the parent's level enters a state: a plain increment will do.
@@ -512,7 +525,7 @@ void Statechart::enter(Instance& i, std::string& error, bool inputsProven) {
   {
     ParamGuard guard(i);
     i.inputs.values.swap(i.nextInputs.values);
-    if (!inputsProven) checkInputs(i, error);
+    if (!inputsProven && !(error.empty() && inputsAsMapped(i))) checkInputs(i, error);
     applyDefaults(spec.locals, i.locals);
     applyDefaults(spec.outputs, i.outputs);
   }
@@ -543,6 +556,12 @@ void Statechart::enter(Instance& i, std::string& error, bool inputsProven) {
   }
   if (i.user) {
     i.userEntered = true;
+    // The inline accessors' view of this visit's values (GeneratedAccess.h); inputs were just
+    // swapped in. A state with run() shares them with its thread: it goes through the lock.
+    if (!spec.hasRun) {
+      i.user->plain_ = {i.inputs.values.data(), i.locals.values.data(), i.outputs.values.data(),
+                        spec.locals.params.data(), spec.outputs.params.data()};
+    }
     try {
       i.user->onEnter();
     } catch (const std::exception& ex) {
@@ -713,20 +732,10 @@ void Statechart::leave(Instance& i, bool broken) {
 }
 
 void Statechart::checkInputs(Instance& i, std::string& error) const {
-  // Raw pointers and a hoisted count: writing a Value must not make the compiler reload the
-  // tables on every iteration.
   const StateSpec& spec = i.spec;
   const ParamSpec* params = spec.inputs.params.data();
   Value* values = i.inputs.values.data();
   const std::size_t n = spec.inputs.size();
-  // The common case, every input mapped with its own (non-container) type, in one tight loop;
-  // anything else takes the full loop below, which also applies the defaults.
-  if (error.empty()) {
-    std::size_t k = 0;
-    while (k < n && values[k].kind() == params[k].type.kind && !params[k].type.isContainer())
-      ++k;
-    if (k == n) return;
-  }
   for (std::size_t k = 0; k < n; ++k) {
     const ParamSpec& p = params[k];
     Value& v = values[k];
@@ -759,7 +768,7 @@ void Statechart::removeConditions(Instance& i) {
   i.conditionHandles.clear();
 }
 
-void Statechart::resetParameters(Instance& i) {
+inline __attribute__((always_inline)) void Statechart::resetParameters(Instance& i) {
   ParamGuard guard(i);
   i.inputs.reset();
   i.locals.reset();

@@ -22,6 +22,7 @@ namespace scc::runtime {
 class Instance;
 class Statechart;
 class StatechartContext;
+struct ParamSpec;
 
 class UserState {
  public:
@@ -102,11 +103,23 @@ class UserState {
   // --- the group's context: configuration properties and components
   [[nodiscard]] StatechartContext& getContext() const;
 
+  // The state's own values, for generated code's inline accessors (GeneratedAccess.h): set by
+  // the executor at each entry of a state without run(), whose values no other thread touches.
+  // Null for a state with run(): its accessors take the lock they share with that thread.
+  struct PlainValues {
+    const Value* inputs = nullptr;
+    Value* locals = nullptr;
+    Value* outputs = nullptr;
+    const ParamSpec* localSpecs = nullptr;
+    const ParamSpec* outputSpecs = nullptr;
+  };
+
  private:
   friend class Statechart;
   // The typed access of generated code (GeneratedAccess.h): by slot and event index, which
   // the class's kSignature ties to the XML, instead of by name.
   friend struct GeneratedAccessor;
+  friend struct GeneratedInline;
   enum class Table { Input, Local, Output };
   [[nodiscard]] EventId eventId(std::string_view name) const;
   void sendEventId(EventId event, EventParameters params = {});
@@ -119,6 +132,7 @@ class UserState {
 
   Instance* instance_ = nullptr;
   Statechart* chart_ = nullptr;
+  PlainValues plain_;
 };
 
 // Registration of user state classes (see Plugin.h).
