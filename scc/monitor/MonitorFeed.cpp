@@ -91,7 +91,7 @@ void MonitorFeed::record(std::string line) {
     records_.pop_front();
 }
 
-void MonitorFeed::select(std::string path) {
+void MonitorFeed::select(const std::string& path) {
   selectedHash_.store(path.empty() ? 0 : hashOf(path), std::memory_order_relaxed);
 }
 

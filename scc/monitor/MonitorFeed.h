@@ -44,7 +44,7 @@ class MonitorFeed : public runtime::TraceTap {
   void remoteActive(const std::string& path, std::vector<std::string> active) override;
 
   // The state whose values the page shows: its records are taken beyond the sample's rate.
-  void select(std::string path);
+  void select(const std::string& path);
   // The run is over: `summary` (JSON) says how it ended.
   void finish(std::string summary);
   // Paused at a breakpoint: where and with what inputs (JSON); empty when it goes on.

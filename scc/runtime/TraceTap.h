@@ -22,8 +22,8 @@ class TraceTap {
   virtual void record(std::string line) = 0;
   // What the visit of the remote (or dynamic) state at `path` has active in its own chart
   // ("Target/Sub", the visited state first), each time it changes; forgotten when `path` is
-  // left. A tap that does not follow visits ignores it.
-  virtual void remoteActive(const std::string& /*path*/, std::vector<std::string> /*active*/) {}
+  // left.
+  virtual void remoteActive(const std::string& path, std::vector<std::string> active) = 0;
 };
 
 }  // namespace scc::runtime
