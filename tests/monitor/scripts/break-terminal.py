@@ -69,15 +69,20 @@ check(total > 6, f"the pauses took their time ({total:.1f} s), beyond --timeout-
 # Patience's own 2 s timeout runs while Inner (1.2 s) and Later (1.2 s) do, and fires in Later.
 # Paused 2 s before Later, the statechart clock stands still: the timeout still has 0.8 s to go
 # when the run goes on (on wall time it would have fired during the pause).
-t = Terminal([scc, "run", "--single-process", group, "Patience", "--break", "Later"])
-check(t.wait_for("paused before entering Patience/Later"), "the run pauses before Later")
-time.sleep(2)
-t.type("\n")
-resumed = time.time()
-code = t.end()
-after = time.time() - resumed
-check(code == 0 and "event: TooLate" in t.seen, f"Patience ends by its timeout, exit {code}")
-check(0.5 < after < 1.6, f"its timeout fired {after:.2f} s after the run went on (0.8 s of its 2 s were left)")
+def patience_paused(how, options):
+    """Runs Patience paused 2 s before Later; checks its timeout fires 0.5-1.6 s after the resume."""
+    t = Terminal([scc, "run"] + options + [group, "Patience", "--break", "Later"])
+    check(t.wait_for("paused before entering Patience/Later"), f"{how}: the run pauses before Later: " + t.seen[-300:])
+    time.sleep(2)
+    t.type("\n")
+    resumed = time.time()
+    code = t.end()
+    after = time.time() - resumed
+    check(code == 0 and "event: TooLate" in t.seen, f"{how}: Patience ends by its timeout, exit {code}")
+    check(0.5 < after < 1.6, f"{how}: its timeout fired {after:.2f} s after the run went on (0.8 s of its 2 s were left)")
+
+
+patience_paused("wall time", ["--single-process"])
 
 t = Terminal([scc, "run", "--single-process", group, "Steps", "--break", "Steps/First"])
 check(t.wait_for("paused before entering Steps/First"), "a path names the state too")
@@ -93,17 +98,8 @@ result = os.path.join(os.environ.get("TMPDIR", "/tmp"), f"break-sim-{os.getpid()
 if robot == "none":
     print("note: built without the simulation: the simulated run is left out")
 else:
-    t = Terminal([scc, "run", "--robot", robot, "--sim-speed", "1", group, "Patience", "--break", "Later",
-                  "--result", result])
     start = time.time()
-    check(t.wait_for("paused before entering Patience/Later"), "a simulated run pauses before Later: " + t.seen[-300:])
-    time.sleep(2)
-    t.type("\n")
-    resumed = time.time()
-    code = t.end()
-    after = time.time() - resumed
-    check(code == 0 and "event: TooLate" in t.seen, f"the simulated Patience ends by its timeout, exit {code}")
-    check(0.5 < after < 1.6, f"its timeout fired {after:.2f} s after the run went on (simulated time stood still)")
+    patience_paused("a simulated robot", ["--robot", robot, "--sim-speed", "1", "--result", result])
     try:
         with open(result) as f:
             sim_time = json.load(f)["sim"]["time"]
