@@ -16,7 +16,7 @@ import time
 import urllib.error
 import urllib.request
 
-from monitorcheck import check, finish, snapshots, url_of
+from monitorcheck import check, finish, snapshots, stop, url_of
 
 scc, group, work = sys.argv[1:4]
 def get(url, timeout=5):
@@ -75,25 +75,16 @@ try:
     finished = None
     records = []
     no_handler = True
-    with urllib.request.urlopen(base + "events", timeout=15) as stream:
-        check(stream.headers.get("Content-Type", "").startswith("text/event-stream"),
-              "GET /events is a stream of server-sent events")
-        start = time.time()
-        for raw in stream:
-            line = raw.decode().strip()
-            if not line.startswith("data: "):
-                continue
-            snap = json.loads(line[6:])
-            leaves = [p for p in snap["active"] if p.startswith("Steps/")]
-            if leaves and (not actives or actives[-1] != leaves):
-                actives.append(leaves)
-            records += snap["records"]
-            no_handler = no_handler and "conditions" not in snap
-            if "finished" in snap:
-                finished = snap["finished"]
-                break
-            if time.time() - start > 15:
-                break
+    headers = {}
+    for snap in snapshots(base, 15, headers):
+        leaves = [p for p in snap["active"] if p.startswith("Steps/")]
+        if leaves and (not actives or actives[-1] != leaves):
+            actives.append(leaves)
+        records += snap["records"]
+        no_handler = no_handler and "conditions" not in snap
+        finished = snap.get("finished")
+    check(headers.get("Content-Type", "").startswith("text/event-stream"),
+          "GET /events is a stream of server-sent events")
     check(actives == [["Steps/First"], ["Steps/Second"], ["Steps/Third"], ["Steps/Done"]]
           or actives == [["Steps/First"], ["Steps/Second"], ["Steps/Third"]],
           "the active state follows the run: " + json.dumps(actives))
@@ -106,9 +97,7 @@ try:
     out, err = run.communicate(timeout=20)
     check(run.returncode == 0 and "end state: Done" in out, "the run ends as without the monitor")
 finally:
-    if run.poll() is None:
-        run.kill()
-        run.wait()
+    stop(run)
 
 # Ten pages at once: each holds a stream, and the page and the chart still answer.
 run = subprocess.Popen([scc, "run", "--single-process", group, "Steps", "--monitor", "0"],
@@ -126,9 +115,7 @@ try:
     run.communicate(timeout=20)
     check(run.returncode == 0, "the run with ten pages ends as without them")
 finally:
-    if run.poll() is None:
-        run.kill()
-        run.wait()
+    stop(run)
 
 # The replay of that run's trace.
 replay = subprocess.Popen([scc, "monitor", trace, group, "--listen", "127.0.0.1:0"],
@@ -146,9 +133,7 @@ try:
     replay.wait(timeout=10)
     check(replay.returncode == 0, "SIGINT ends scc monitor with 0")
 finally:
-    if replay.poll() is None:
-        replay.kill()
-        replay.wait()
+    stop(replay)
 
 
 
@@ -220,9 +205,7 @@ def conditions_run():
         check(all(a[1] != b[1] for a, b in zip(sent, sent[1:])) and len(sent) < messages / 2,
               f"the conditions are sent only when they changed ({len(sent)} of {messages} events)")
     finally:
-        if run.poll() is None:
-            run.kill()
-            run.wait()
+        stop(run)
 
 
 conditions_run()

@@ -12,7 +12,7 @@ import subprocess
 import sys
 import urllib.request
 
-from monitorcheck import check, finish, snapshots, url_of
+from monitorcheck import check, finish, snapshots, stop, url_of
 
 scc, packages, group = sys.argv[1:4]
 def offerers_of(pid):
@@ -63,8 +63,6 @@ try:
     out, err = run.communicate(timeout=20)
     check(run.returncode == 0 and "end state: Back" in out, f"scc run exits 0 (exit {run.returncode})")
 finally:
-    if run.poll() is None:
-        run.kill()
-        run.wait()
+    stop(run)
 
 finish()

@@ -34,13 +34,16 @@ def finish():
     sys.exit(1 if failures else 0)
 
 
-def snapshots(base, timeout):
+def snapshots(base, timeout, headers=None):
     """The server-sent events of the monitor at `base`, each as its JSON, up to the one that says
-    the run finished (included) or until `timeout` seconds have passed."""
+    the run finished (included) or until `timeout` seconds have passed. `headers`, a dict, gets
+    the stream's response headers."""
     import json
     import urllib.request
 
     with urllib.request.urlopen(base + "events", timeout=timeout) as stream:
+        if headers is not None:
+            headers.update(stream.headers.items())
         start = time.time()
         for raw in stream:
             line = raw.decode().strip()
@@ -50,3 +53,10 @@ def snapshots(base, timeout):
             yield snap
             if "finished" in snap or time.time() - start > timeout:
                 return
+
+
+def stop(proc):
+    """Kills `proc` if it still runs (a check failed before it ended) and reaps it."""
+    if proc.poll() is None:
+        proc.kill()
+        proc.wait()
